@@ -42,6 +42,7 @@ boundary.wing = wall
 boundary.symmetry = symmetry
 boundary.farfield = farfield
 flow.mach = {MACH}
+scheme.flux = {args.flux}
 reference.length = 0.27935
 reference.area = 0.3534
 reference.moment_centre = 0 0 0
@@ -183,6 +184,8 @@ def main():
     p.add_argument("--impulse-duration", type=float, default=0.01, help="s, length of the half-sine")
     p.add_argument("--deformation", default="two-zone-laplace", help="two-zone-laplace, inverse-distance")
     p.add_argument("--newton-drop", type=float, default=1e-3)
+    p.add_argument("--flux", choices=["roe", "jst"], default="roe",
+                   help="flow scheme: roe (van Albada limited) or jst (the thesis' scheme type)")
     p.add_argument("--flow-ranks", type=int, default=1, help="MPI ranks of the flow solver")
     p.add_argument("--build", default=os.path.join(ROOT, "build"), help="Tether build folder")
     p.add_argument("--timeout", type=float, default=3600)

@@ -85,7 +85,10 @@ def damping(t, x, modes=4):
 def read_history(path, column, after=0.0, time_column="t"):
     """Columns `time_column` and `column` of a CSV with a header, rows with time > after."""
     with open(path) as f:
-        header = [h.strip() for h in f.readline().split(",")]
+        line = f.readline()
+        while line.startswith("#"):  # leading comment lines (e.g. structure-modal's monitored point)
+            line = f.readline()
+        header = [h.strip() for h in line.split(",")]
         if column not in header or time_column not in header:
             raise SystemExit(f"{path}: needs columns '{time_column}' and '{column}', has {header}")
         it, ix = header.index(time_column), header.index(column)

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Checks of the damping estimators on signals of known damping (run by ctest)."""
 import math
+import os
 import sys
+import tempfile
 
 import numpy as np
 
-from damping import damping
+from damping import damping, read_history
 
 
 def signal(zeta, frequency, dt=1e-3, periods=8, second=None):
@@ -35,6 +37,15 @@ def main():
     print(f"two modes: pencil {r['zeta']:+.6f} at {r['frequency']:.3f} Hz (expected +0.01 at ~10 Hz)")
     if abs(r["zeta"] - 0.01) > 5e-4 or abs(r["frequency"] - 10.0) > 0.05:
         failures.append(f"two-mode signal: {r['zeta']}, {r['frequency']}")
+    # A history with a leading comment line (structure-modal writes the monitored point there).
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "history.csv")
+        with open(path, "w") as f:
+            f.write("# monitored point 120 at (1, 0.762, 0) m\ntime,q1,uz\n0,0,0\n0.1,1,2\n0.2,3,4\n")
+        t, x = read_history(path, "uz", after=0.05, time_column="time")
+        print(f"history with a comment line: t {list(t)}, uz {list(x)}")
+        if list(t) != [0.1, 0.2] or list(x) != [2.0, 4.0]:
+            failures.append(f"read_history with a comment line: {list(t)}, {list(x)}")
     if failures:
         sys.exit("\n".join(failures))
     print("damping estimators: all checks passed")

@@ -17,8 +17,11 @@ scales with the density (same temperature): p = 36485.1 Pa x rho / 0.4277.
 Procedure: the steady flow at alpha = 0, then the coupled response to a short "dead force" at the
 tip mid-chord (a half-sine of --impulse N peak over --impulse-duration s: a tip deflection of
 about 0.6 mm, 8e-4 of the semi-span; a pulse on one step alone rings the plate's highest modes,
-which the three-level Newmark scheme does not damp), serial-implicit coupling with --subiterations per step and IQN-ILS, node-to-element
-mapping with rotations between the flow's wing surface and the plate's mid-surface.
+which the three-level Newmark scheme does not damp), serial-implicit coupling with
+--subiterations per step (4, which converges the coupling; the thesis' 2 do not) and IQN-ILS,
+node-to-element mapping with rotations between the flow's wing surface and the plate's
+mid-surface, the JST flux (its steady lift on the quick mesh is the closest to the vortex
+lattice's; README).
 """
 import argparse
 import math
@@ -65,7 +68,7 @@ output.directory = fluid-output
 
 def plate_input(args):
     return f"""# AGARD 445.6 weakened wing, 12 x 20 plate (written by agard_case.py)
-model.file = {os.path.abspath(PLATE)}
+model.file = {os.path.abspath(args.plate_file)}
 analysis = transient
 transient.method = direct
 time.step = {args.dt!r}
@@ -174,17 +177,21 @@ def main():
     p.add_argument("--mesh", choices=["quick", "fine"], default="quick")
     p.add_argument("--structure", choices=["plate", "modal"], default="plate",
                    help="the 12 x 20 FE plate (node-to-element with rotations) or Yates' modes 1-4 (plate spline)")
+    p.add_argument("--plate-file", default=PLATE,
+                   help="the plate's bulk data (default: the published materials; make-agard-plate --fit "
+                        "writes one updated to Yates' frequencies)")
     p.add_argument("--mesh-file", help="a flow mesh (default: mesh/agard-<mesh>.msh, made by make_mesh.py)")
     p.add_argument("--dt", type=float, default=0.002, help="time step, s (thesis: 0.002)")
-    p.add_argument("--duration", type=float, default=0.2, help="physical time of the response, s")
-    p.add_argument("--subiterations", type=int, default=2, help="coupling iterations per step (thesis: 2)")
+    p.add_argument("--duration", type=float, default=0.14, help="physical time of the response, s")
+    p.add_argument("--subiterations", type=int, default=4,
+                   help="coupling iterations per step (4: converged, README; the thesis used 2)")
     p.add_argument("--acceleration", choices=["none", "iqn-ils"], default="iqn-ils")
     p.add_argument("--impulse", type=float, default=1.5,
                    help="peak N of the half-sine dead force at the tip mid-chord (1.5: tip ~0.6 mm)")
     p.add_argument("--impulse-duration", type=float, default=0.01, help="s, length of the half-sine")
     p.add_argument("--deformation", default="two-zone-laplace", help="two-zone-laplace, inverse-distance")
     p.add_argument("--newton-drop", type=float, default=1e-3)
-    p.add_argument("--flux", choices=["roe", "jst"], default="roe",
+    p.add_argument("--flux", choices=["roe", "jst"], default="jst",
                    help="flow scheme: roe (van Albada limited) or jst (the thesis' scheme type)")
     p.add_argument("--flow-ranks", type=int, default=1, help="MPI ranks of the flow solver")
     p.add_argument("--build", default=os.path.join(ROOT, "build"), help="Tether build folder")

@@ -65,6 +65,10 @@ class Search:
         return result
 
     def evaluate(self, values):
+        todo = [v for v in values if self.key(v) not in self.results]
+        if todo:  # progress: a round of coupled runs takes minutes
+            print(f"  running V* {', '.join(f'{v:.4f}' for v in todo)} "
+                  f"({min(len(todo), self.args.jobs)} at a time) ...", flush=True)
         with concurrent.futures.ThreadPoolExecutor(max_workers=self.args.jobs) as pool:
             done = list(pool.map(self.run_one, values))
         for r in done:

@@ -10,15 +10,15 @@ three-quarter chord, the image wing across the root (symmetry plane), trailing l
 Compressibility by the Prandtl-Glauert-Goethert rule (e.g. Katz & Plotkin, Low-Speed
 Aerodynamics, sec. 4.8): the incompressible flow about the wing stretched by 1/beta in x at
 incidence beta*alpha, Cp = Cp_inc / beta^2, so CL_alpha = CL_alpha_inc(stretched) / beta.
-Planform as in make_mesh.py (root chord 0.5587 m, tip chord 0.3682 m, semi-span 0.762 m, tip
-leading edge 0.8094 m aft).
+The planform is make_mesh.py's (root chord 0.5587 m, tip chord 0.3682 m, semi-span 0.762 m, tip
+leading edge 0.8094 m aft), imported from it so that the lattice and the Euler meshes share it.
 """
 import argparse
 import math
 
 import numpy as np
 
-ROOT_CHORD, TIP_CHORD, SEMISPAN, TIP_LE = 0.5587, 0.3682, 0.762, 0.8094
+from make_mesh import ROOT_CHORD, SEMISPAN, TIP_CHORD, TIP_LE
 B_S = 0.27935  # the reference root semichord the flow's CM is divided by
 
 

@@ -35,7 +35,9 @@ const char* kUsage =
     "the\n"
     "                    first four frequencies best fit 9.5992, 38.1650, 48.3482, 91.5448 Hz; "
     "prints\n"
-    "                    the fitted against the published constants and writes the fitted model\n";
+    "                    the fitted against the published constants and writes the fitted model\n"
+    "  --fit-parameters LIST  the moduli the fit may change (implies --fit; default E1,E2,G12),\n"
+    "                    e.g. G12: the shear modulus alone, the one the torsion modes follow\n";
 
 int fail(const std::string& message) {
   std::cerr << "make-agard-plate: " << message << "\n" << kUsage;
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   std::string airfoil = std::string(TETHER_AIRFOIL_DIR) + "/naca65a004.dat", output,
               materialName = "romanelli";
   bool fit = false;
+  FitParameters fitParameters;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -73,7 +76,10 @@ int main(int argc, char** argv) {
         airfoil = next();
       else if (arg == "--fit")
         fit = true;
-      else if (arg == "-h" || arg == "--help") {
+      else if (arg == "--fit-parameters") {
+        fitParameters = FitParameters::parse(next());
+        fit = true;
+      } else if (arg == "-h" || arg == "--help") {
         std::cout << kUsage;
         return 0;
       } else if (!arg.empty() && arg[0] == '-')
@@ -93,7 +99,8 @@ int main(int argc, char** argv) {
   try {
     p.halfThickness = readHalfThicknessTable(airfoil);
     if (fit) {
-      const MaterialFit result = fitAgardMaterial(p, {9.5992, 38.1650, 48.3482, 91.5448});
+      const MaterialFit result =
+          fitAgardMaterial(p, {9.5992, 38.1650, 48.3482, 91.5448}, fitParameters);
       std::printf("make-agard-plate: model updating (%s set, %d Gauss-Newton iterations), fitted "
                   "vs published:\n",
                   materialName.c_str(), result.iterations);

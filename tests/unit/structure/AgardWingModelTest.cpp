@@ -7,6 +7,7 @@
 
 #include "bulkdata/BulkDataReader.hpp"
 #include "modal/YatesModeTable.hpp"
+#include "plate/AgardMaterialFit.hpp"
 #include "plate/AgardWingModel.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/PlateBulkData.hpp"
@@ -87,6 +88,43 @@ TEST(AgardWingModel, BulkDataFileGivesTheSameModel) {
   const Vector a = analyse(fromFile).frequencies, b = analyse(inMemory).frequencies;
   for (int m = 0; m < 4; ++m)
     EXPECT_NEAR(a(m), b(m), 1e-9 * b(m)) << "mode " << m + 1;
+}
+
+// Model updating with the shear modulus alone (make-agard-plate --fit-parameters G12): the plate's
+// torsion and second-bending modes are the stiff ones, and G12 is the modulus they follow.
+// Measured: G12 -16.9 %, the four frequencies within 0.8 % of the reference (the published set:
+// 4-6 %), and the shapes closer too (MAC 1.000, 0.999, 0.999, 0.987 against 1.000, 0.985, 0.972,
+// 0.987).
+TEST(AgardWingModel, ShearModulusFitBringsAllFourFrequenciesWithinOneAndAHalfPercent) {
+  const AgardWingParameters published = parameters(12, 20, AgardWingParameters{}.material);
+  const MaterialFit fit =
+      fitAgardMaterial(published, {kReference[0], kReference[1], kReference[2], kReference[3]},
+                       FitParameters::parse("g12"));
+  EXPECT_EQ(fit.fitted.e1, published.material.e1);
+  EXPECT_EQ(fit.fitted.e2, published.material.e2);
+  const double change = fit.fitted.g12 / published.material.g12 - 1;
+  std::printf("G12 fit: %+.1f %% in %d iterations\n", 100 * change, fit.iterations);
+  EXPECT_LT(change, -0.10);
+  EXPECT_GT(change, -0.20);
+  AgardWingParameters updated = published;
+  updated.material = fit.fitted;
+  const ModelResult r = analyse(agardWingModel(updated));
+  print("12x20 Romanelli, G12 fitted", r);
+  for (int m = 0; m < 4; ++m) {
+    EXPECT_NEAR(r.frequencies(m), fit.frequencies[m], 1e-9 * fit.frequencies[m]);
+    EXPECT_NEAR(r.frequencies(m), kReference[m], 0.015 * kReference[m]) << "mode " << m + 1;
+    EXPECT_GE(r.mac(m), 0.98) << "mode " << m + 1;
+  }
+}
+
+TEST(AgardWingModel, FitParameterListNamesModuli) {
+  const FitParameters all = FitParameters::parse("E1,e2,G12");
+  EXPECT_TRUE(all.e1 && all.e2 && all.g12);
+  const FitParameters shear = FitParameters::parse("G12");
+  EXPECT_FALSE(shear.e1 || shear.e2);
+  EXPECT_TRUE(shear.g12);
+  EXPECT_THROW(FitParameters::parse("G13"), std::invalid_argument);
+  EXPECT_THROW(FitParameters::parse(""), std::invalid_argument);
 }
 
 } // namespace

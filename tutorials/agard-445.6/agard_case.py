@@ -33,7 +33,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 MACH, DENSITY_EXP, PRESSURE_EXP, VSTAR_EXP = 0.499, 0.4277, 36485.1, 0.4459
 DATA = os.path.join(ROOT, "participants", "structure", "data", "agard-445.6")
-PLATE = os.path.join(DATA, "agard-plate-12x20.bdf")
+# Spain et al.'s mahogany (its density gives the flutter model's mass, from the experiment's mass
+# ratio) with the shear modulus updated to Yates' FE frequencies (make-agard-plate --material spain
+# --fit-parameters G12); agard-plate-12x20.bdf is the published Romanelli set.
+PLATE = os.path.join(DATA, "agard-plate-12x20-spain-g12.bdf")
 YATES = os.path.join(DATA, "yates-modes.dat")
 TIP_MID, TIP_LE, TIP_TE = 234, 229, 240  # GRID ids of the 12 x 20 plate's tip row
 
@@ -178,8 +181,8 @@ def main():
     p.add_argument("--structure", choices=["plate", "modal"], default="plate",
                    help="the 12 x 20 FE plate (node-to-element with rotations) or Yates' modes 1-4 (plate spline)")
     p.add_argument("--plate-file", default=PLATE,
-                   help="the plate's bulk data (default: the published materials; make-agard-plate --fit "
-                        "writes one updated to Yates' frequencies)")
+                   help="the plate's bulk data (default: Spain et al.'s materials, G12 updated to Yates' "
+                        "frequencies; make-agard-plate writes others)")
     p.add_argument("--mesh-file", help="a flow mesh (default: mesh/agard-<mesh>.msh, made by make_mesh.py)")
     p.add_argument("--dt", type=float, default=0.002, help="time step, s (thesis: 0.002)")
     p.add_argument("--duration", type=float, default=0.14, help="physical time of the response, s")

@@ -2,6 +2,7 @@
 // the Yates mode shapes (9.5992, 38.1650, 48.3482, 91.5448 Hz) and against the shapes (MAC), with
 // the published material sets unchanged (../shared/reference/agard-445.6/README.md).
 #include <cstdio>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -90,13 +91,12 @@ TEST(AgardWingModel, BulkDataFileGivesTheSameModel) {
     EXPECT_NEAR(a(m), b(m), 1e-9 * b(m)) << "mode " << m + 1;
 }
 
-// Model updating with the shear modulus alone (make-agard-plate --fit-parameters G12): the plate's
-// torsion and second-bending modes are the stiff ones, and G12 is the modulus they follow.
-// Measured: G12 -16.9 %, the four frequencies within 0.8 % of the reference (the published set:
-// 4-6 %), and the shapes closer too (MAC 1.000, 0.999, 0.999, 0.987 against 1.000, 0.985, 0.972,
-// 0.987).
+// Model updating with the shear modulus alone (make-agard-plate --material spain
+// --fit-parameters G12): the plate's torsion and second-bending modes are the stiff ones, and G12
+// is the modulus they follow. Measured: G12 -16.7 %, the four frequencies within 1.3 % of the
+// reference (published: 4-6 %), the shapes as close as before or closer.
 TEST(AgardWingModel, ShearModulusFitBringsAllFourFrequenciesWithinOneAndAHalfPercent) {
-  const AgardWingParameters published = parameters(12, 20, AgardWingParameters{}.material);
+  const AgardWingParameters published = parameters(12, 20, kSpain);
   const MaterialFit fit =
       fitAgardMaterial(published, {kReference[0], kReference[1], kReference[2], kReference[3]},
                        FitParameters::parse("g12"));
@@ -109,11 +109,39 @@ TEST(AgardWingModel, ShearModulusFitBringsAllFourFrequenciesWithinOneAndAHalfPer
   AgardWingParameters updated = published;
   updated.material = fit.fitted;
   const ModelResult r = analyse(agardWingModel(updated));
-  print("12x20 Romanelli, G12 fitted", r);
+  print("12x20 Spain, G12 fitted", r);
   for (int m = 0; m < 4; ++m) {
     EXPECT_NEAR(r.frequencies(m), fit.frequencies[m], 1e-9 * fit.frequencies[m]);
     EXPECT_NEAR(r.frequencies(m), kReference[m], 0.015 * kReference[m]) << "mode " << m + 1;
     EXPECT_GE(r.mac(m), 0.98) << "mode " << m + 1;
+  }
+  // The shipped file is this model.
+  const Vector shipped = analyse(shellModelFromBulkData(readBulkData(
+                                     TETHER_SOURCE_DIR "/participants/structure/data/agard-445.6/"
+                                                       "agard-plate-12x20-spain-g12.bdf")))
+                             .frequencies;
+  for (int m = 0; m < 4; ++m)
+    EXPECT_NEAR(shipped(m), r.frequencies(m), 1e-6 * r.frequencies(m)) << "mode " << m + 1;
+}
+
+// The flutter experiment fixes the wing's mass through its mass ratio: mu = m / (rho V_cone) =
+// 33.465 at rho 0.4277 kg/m^3 with V_cone 0.13054 m^3 gives m = 1.868 kg (weakened model 3). Spain
+// et al.'s density (418.2 kg/m^3, the thesis') gives the plate that mass; Romanelli's (381.98)
+// is about 9 % light, and a lighter wing flutters at a lower density. Measured: 1.850 kg and
+// 1.690 kg (the plate's volume 0.7 % below the thesis' 0.0044531 m^3).
+TEST(AgardWingModel, SpainDensityGivesTheFlutterModelsMass) {
+  const double experimentMass = 33.465 * 0.4277 * 0.13054;
+  for (const auto& [name, material, expected] :
+       {std::tuple{"Spain", kSpain, experimentMass},
+        std::tuple{"Romanelli", AgardWingParameters{}.material, experimentMass * 381.98 / 418.2}}) {
+    const AssembledShell assembled = assembleShell(agardWingModel(parameters(12, 20, material)));
+    Vector lift = Vector::Zero(assembled.mass.rows()); // unit translation along z of every node
+    for (Eigen::Index k = 2; k < lift.size(); k += 6)
+      lift(k) = 1.0;
+    const double mass = lift.dot(assembled.mass * lift);
+    std::printf("%s plate mass %.4f kg (experiment's mass ratio: %.4f kg)\n", name, mass,
+                experimentMass);
+    EXPECT_NEAR(mass, expected, 0.02 * expected) << name; // measured: -1.0 % both
   }
 }
 

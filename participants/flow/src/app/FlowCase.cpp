@@ -6,6 +6,7 @@
 #include "mesh/AirfoilCMesh.hpp"
 #include "mesh/Extrusion.hpp"
 #include "mesh/GmshReader.hpp"
+#include "mesh/NodeOrdering.hpp"
 #include "parallel/MeshDistribution.hpp"
 
 #include <chrono>
@@ -31,6 +32,7 @@ const std::map<std::string, std::string>& flowCaseKeys() {
       {"mesh.wake_points", "0"},
       {"mesh.normal_points", "0"},
       {"mesh.first_cell", "0"},     // first wall-normal cell height, chords
+      {"mesh.renumber", "rcm"},     // rcm (reverse Cuthill-McKee: cache-friendly) or none
       {"mesh.extrude_layers", "0"}, // > 0: extrude the 2D mesh into a 3D slab (side-root/-tip)
       {"mesh.extrude_span", "1"},
       {"flow.mach", ""},
@@ -101,7 +103,13 @@ VolumeMesh loadMesh(const InputFile& in) {
   VolumeMesh mesh = loadPlanarOrFileMesh(in);
   const int layers = in.integer("mesh.extrude_layers");
   if (layers > 0)
-    return extrude(mesh, layers, in.number("mesh.extrude_span"));
+    mesh = extrude(mesh, layers, in.number("mesh.extrude_span"));
+  const std::string renumber = in.text("mesh.renumber");
+  if (renumber == "rcm")
+    return renumberNodes(mesh, reverseCuthillMcKee(mesh));
+  if (renumber != "none")
+    throw std::runtime_error(in.file() + ": mesh.renumber must be rcm or none, not '" + renumber +
+                             "'");
   return mesh;
 }
 

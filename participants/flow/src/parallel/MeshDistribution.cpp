@@ -1,6 +1,7 @@
 #include "parallel/MeshDistribution.hpp"
 
 #include "mesh/CellTopology.hpp"
+#include "mesh/NodeOrdering.hpp"
 
 #include <petscmat.h>
 
@@ -20,31 +21,8 @@ void check(PetscErrorCode code, const char* what) {
                              std::to_string(static_cast<int>(code)) + ")");
 }
 
-// Node graph (CSR, no self loops) from the cells' edges.
-void nodeGraph(const VolumeMesh& mesh, std::vector<PetscInt>& offsets,
-               std::vector<PetscInt>& adjacency) {
-  const int n = mesh.nodeCountTotal();
-  std::vector<std::vector<int>> neighbours(n);
-  for (int c = 0; c < mesh.cellCount(); ++c) {
-    const int* nodes = &mesh.cellNodes[mesh.cellOffsets[c]];
-    for (const auto& e : topology(mesh.cellTypes[c]).edges) {
-      neighbours[nodes[e[0]]].push_back(nodes[e[1]]);
-      neighbours[nodes[e[1]]].push_back(nodes[e[0]]);
-    }
-  }
-  offsets.assign(n + 1, 0);
-  adjacency.clear();
-  for (int i = 0; i < n; ++i) {
-    auto& v = neighbours[i];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    adjacency.insert(adjacency.end(), v.begin(), v.end());
-    offsets[i + 1] = static_cast<PetscInt>(adjacency.size());
-  }
-}
-
 std::vector<int> ptscotchPartition(const VolumeMesh& mesh, int parts) {
-  std::vector<PetscInt> offsets, adjacency;
+  std::vector<int> offsets, adjacency;
   nodeGraph(mesh, offsets, adjacency);
   const PetscInt n = mesh.nodeCountTotal();
   // MatCreateMPIAdj takes ownership of PetscMalloc'ed arrays.

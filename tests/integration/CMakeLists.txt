@@ -17,12 +17,13 @@ target_compile_definitions(test-integration PRIVATE
   TETHER_CLI="$<TARGET_FILE:tether-cli>"
   SOLVERDUMMIES_COUPLED="$<TARGET_FILE:solverdummies-coupled>"
   SOLVERDUMMY="$<TARGET_FILE:solverdummy>"
+  SOLVERDUMMY_C="$<TARGET_FILE:solverdummy-c>"
   CRASHING_PARTICIPANT="$<TARGET_FILE:crashing-participant>"
   DISTRIBUTED_PARTICIPANT="$<TARGET_FILE:distributed-participant>"
   FLOW_SOLVER="$<TARGET_FILE:flow-solver>"
   PITCHING_STRUCTURE="$<TARGET_FILE:pitching-structure>"
   MPIRUN="${MPIEXEC_EXECUTABLE}")
-add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy crashing-participant
+add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy solverdummy-c crashing-participant
                  distributed-participant flow-solver pitching-structure)
 
 # The Isogai tutorial's quick variant (coarse mesh, M 0.825): damped 20 % below the coarse mesh's

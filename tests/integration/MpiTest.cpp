@@ -2,6 +2,7 @@
 // jobs (with an ompi-server), single-job MPMD, participants on two ranks each, stale port files,
 // a missing ompi-server, and partners that die at initialize, mid-window, at finalize or by
 // SIGKILL during a long step.
+#include "ExchangeCase.hpp"
 #include "ProcessRunner.hpp"
 
 #include <gmock/gmock.h>
@@ -27,34 +28,7 @@ const std::vector<std::string> mpiEnvironment = {
     "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
     "OMPI_MCA_oob_tcp_if_include=lo", "OMPI_MCA_btl_tcp_if_include=lo"};
 
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A fresh directory holding a configuration whose exchange directory lies inside it.
-struct Case {
-  fs::path dir, config, exchange;
-  Case(const std::string& name, const std::string& source, const std::string& m2n) {
-    dir = fs::temp_directory_path() / ("tether-mpi-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    exchange = dir / "exchange";
-    std::string xml = readFile(source);
-    xml = std::regex_replace(xml, std::regex("<m2n:sockets|<M2N"), "<" + m2n);
-    xml = std::regex_replace(xml, std::regex("exchange-directory=\"[^\"]*\""),
-                             "exchange-directory=\"" + exchange.string() + "\"");
-    config = dir / "precice-config.xml";
-    std::ofstream(config) << xml;
-  }
-  ~Case() { fs::remove_all(dir); }
-  std::string log(const std::string& name) const { return (dir / (name + ".log")).string(); }
-};
-
-const std::string dummiesConfig =
-    std::string(TETHER_SOURCE_DIR) + "/tutorials/solverdummies/precice-config.xml";
+const std::string dummiesConfig = solverdummiesConfig;
 const std::string distributedConfig =
     std::string(TETHER_SOURCE_DIR) + "/tests/integration/distributed-config.xml";
 
@@ -62,10 +36,10 @@ const std::string distributedConfig =
 struct OmpiServer {
   std::string uri;
   Process process;
-  explicit OmpiServer(const Case& c) : uri((c.dir / "ompi-server.uri").string()) {
+  explicit OmpiServer(const ExchangeCase& c) : uri((c.dir / "ompi-server.uri").string()) {
     process = start({"/usr/bin/ompi-server", "--no-daemonize", "-r", uri}, c.log("ompi-server"),
                     mpiEnvironment);
-    for (int i = 0; i < 500 && readFile(uri).empty(); ++i)
+    for (int i = 0; i < 500 && readTextFile(uri).empty(); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ~OmpiServer() {
@@ -116,7 +90,7 @@ std::string valuesByParticipant(const std::string& sortedResults) {
 
 // Runs the distributed problem with `ranks` per participant over separate jobs (uri given) or
 // one MPMD job (uri empty).
-std::string runDistributed(const Case& c, const std::string& uri, int ranks, bool mpmd) {
+std::string runDistributed(const ExchangeCase& c, const std::string& uri, int ranks, bool mpmd) {
   const std::string n = "40";
   if (mpmd) {
     std::vector<std::string> args = {mpirun,
@@ -153,7 +127,7 @@ std::string runDistributed(const Case& c, const std::string& uri, int ranks, boo
 } // namespace
 
 TEST(MpiPorts, SolverdummiesInTwoMpiJobs) {
-  const Case c("dummies", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("dummies", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   const Process one = start(mpirunWith(server.uri, 1, {dummy, c.config.string(), "SolverOne"}),
                             c.log("one"), mpiEnvironment);
@@ -171,7 +145,7 @@ TEST(MpiPorts, SolverdummiesInTwoMpiJobs) {
 
 TEST(MpiPorts, TwoPlusTwoRanksReproduceOnePlusOneBitForBit) {
   for (const std::string m2n : {"m2n:mpi", "m2n:mpi-multiple-ports"}) {
-    const Case c("distributed" + std::to_string(m2n.size()), distributedConfig, m2n);
+    const ExchangeCase c("distributed" + std::to_string(m2n.size()), distributedConfig, m2n);
     const OmpiServer server(c);
     const std::string serial = runDistributed(c, server.uri, 1, false);
     const std::string parallel = runDistributed(c, server.uri, 2, false);
@@ -186,7 +160,7 @@ TEST(MpiPorts, TwoPlusTwoRanksReproduceOnePlusOneBitForBit) {
 }
 
 TEST(Mpmd, SolverdummiesInOneMpirun) {
-  const Case c("mpmd-dummies", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("mpmd-dummies", dummiesConfig, "m2n:mpi");
   const std::vector<std::string> args = {mpirun,      "--bind-to",
                                          "none",      "--oversubscribe",
                                          "-np",       "1",
@@ -204,7 +178,7 @@ TEST(Mpmd, SolverdummiesInOneMpirun) {
 }
 
 TEST(Mpmd, TwoPlusTwoRanksReproduceOnePlusOneAndTheMpiPortsRun) {
-  const Case c("mpmd-distributed", distributedConfig, "m2n:mpi");
+  const ExchangeCase c("mpmd-distributed", distributedConfig, "m2n:mpi");
   const std::string serial = runDistributed(c, "", 1, true);
   const std::string parallel = runDistributed(c, "", 2, true);
   ASSERT_THAT(serial, HasSubstr("VALUES Fluid 0:"));
@@ -215,7 +189,7 @@ TEST(Mpmd, TwoPlusTwoRanksReproduceOnePlusOneAndTheMpiPortsRun) {
 }
 
 TEST(MpiPorts, WithoutAnOmpiServerBothSidesSayHowToStartOne) {
-  const Case c("no-server", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("no-server", dummiesConfig, "m2n:mpi");
   const Process one = start(mpirunWith("", 1, {dummy, c.config.string(), "SolverOne"}),
                             c.log("one"), mpiEnvironment);
   const Process two = start(mpirunWith("", 1, {dummy, c.config.string(), "SolverTwo"}),
@@ -230,7 +204,7 @@ TEST(MpiPorts, WithoutAnOmpiServerBothSidesSayHowToStartOne) {
 }
 
 TEST(MpiPorts, AStalePortFileNeitherHangsNorMisconnects) {
-  const Case c("stale", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("stale", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   fs::create_directories(c.exchange);
   // A crashed earlier run left its address and MPI port: nobody listens there any more.
@@ -249,7 +223,7 @@ TEST(MpiPorts, AStalePortFileNeitherHangsNorMisconnects) {
 
 namespace {
 // SolverOne (the solverdummy) against the crashing participant in `mode`; returns the survivor.
-Finished survivorOf(const Case& c, const std::string& uri, const std::string& mode,
+Finished survivorOf(const ExchangeCase& c, const std::string& uri, const std::string& mode,
                     const std::vector<std::string>& extraEnvironment = {}) {
   std::vector<std::string> environment = mpiEnvironment;
   environment.insert(environment.end(), extraEnvironment.begin(), extraEnvironment.end());
@@ -261,7 +235,7 @@ Finished survivorOf(const Case& c, const std::string& uri, const std::string& mo
     // Kill the rank (not its mpirun) with SIGKILL once it is coupled and "computing".
     std::smatch pid;
     for (int i = 0; i < 3000; ++i) {
-      const std::string log = readFile(c.log("two"));
+      const std::string log = readTextFile(c.log("two"));
       // The whole line: a partial read must not yield a truncated pid.
       if (std::regex_search(log, pid, std::regex("initialized, pid ([0-9]+), sleeping"))) {
         ::kill(std::stoi(pid[1]), SIGKILL);
@@ -276,7 +250,7 @@ Finished survivorOf(const Case& c, const std::string& uri, const std::string& mo
 } // namespace
 
 TEST(MpiPorts, APartnerThatDiesAtInitializeEndsTheSurvivorWithinTheConnectTimeout) {
-  const Case c("kill-initialize", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("kill-initialize", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   const Finished a = survivorOf(c, server.uri, "at-start", {"TETHER_CONNECT_TIMEOUT=3"});
   EXPECT_FALSE(a.timedOut) << "the survivor hung";
@@ -287,7 +261,7 @@ TEST(MpiPorts, APartnerThatDiesAtInitializeEndsTheSurvivorWithinTheConnectTimeou
 }
 
 TEST(MpiPorts, APartnerThatCrashesMidWindowEndsTheSurvivorWithAClearError) {
-  const Case c("kill-mid-window", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("kill-mid-window", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   const Finished a = survivorOf(c, server.uri, "after-initialize");
   EXPECT_FALSE(a.timedOut) << "the survivor hung";
@@ -298,7 +272,7 @@ TEST(MpiPorts, APartnerThatCrashesMidWindowEndsTheSurvivorWithAClearError) {
 }
 
 TEST(MpiPorts, APartnerKilledDuringALongStepEndsTheSurvivorWithAClearError) {
-  const Case c("kill-9", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("kill-9", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   const Finished a = survivorOf(c, server.uri, "sleep-after-initialize");
   EXPECT_FALSE(a.timedOut) << "the survivor hung";
@@ -308,7 +282,7 @@ TEST(MpiPorts, APartnerKilledDuringALongStepEndsTheSurvivorWithAClearError) {
 }
 
 TEST(MpiPorts, APartnerThatDiesInsteadOfFinalizingDoesNotBlockTheSurvivorsFinalize) {
-  const Case c("kill-finalize", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("kill-finalize", dummiesConfig, "m2n:mpi");
   const OmpiServer server(c);
   const Finished a = survivorOf(c, server.uri, "at-finalize");
   EXPECT_FALSE(a.timedOut) << "the survivor's finalize hung";
@@ -318,7 +292,7 @@ TEST(MpiPorts, APartnerThatDiesInsteadOfFinalizingDoesNotBlockTheSurvivorsFinali
 }
 
 namespace {
-std::string writeMpiCase(const Case& c, const std::string& header, int ranks,
+std::string writeMpiCase(const ExchangeCase& c, const std::string& header, int ranks,
                          const std::string& secondCommand) {
   const auto path = c.dir / "mpi.case";
   std::ofstream(path) << "timeout = 60\n"
@@ -331,7 +305,7 @@ std::string writeMpiCase(const Case& c, const std::string& header, int ranks,
 } // namespace
 
 TEST(TetherRun, CouplesTheSolverdummiesOverMpiPortsStartingTheOmpiServer) {
-  const Case c("run-ports", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("run-ports", dummiesConfig, "m2n:mpi");
   const std::string file = writeMpiCase(c, "", 2, dummy + " precice-config.xml SolverTwo 5");
   const Finished r = wait(start({TETHER_CLI, "run", file}, c.log("run"), mpiEnvironment), 90);
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -343,20 +317,20 @@ TEST(TetherRun, CouplesTheSolverdummiesOverMpiPortsStartingTheOmpiServer) {
 }
 
 TEST(TetherRun, CouplesTheSolverdummiesInOneMpmdJob) {
-  const Case c("run-mpmd", dummiesConfig, "m2n:mpi");
+  const ExchangeCase c("run-mpmd", dummiesConfig, "m2n:mpi");
   const std::string file =
       writeMpiCase(c, "launch = mpmd\n", 2, dummy + " precice-config.xml SolverTwo 5");
   const Finished r = wait(start({TETHER_CLI, "run", file}, c.log("run"), mpiEnvironment), 90);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("[SolverOne] SolverOne (rank 0 of 2): 2 time windows"));
   EXPECT_THAT(r.output, HasSubstr("[SolverTwo] SolverTwo (rank 1 of 2): 2 time windows"));
-  EXPECT_THAT(readFile(c.dir / "tether-run-logs" / "SolverTwo.log"),
+  EXPECT_THAT(readTextFile(c.dir / "tether-run-logs" / "SolverTwo.log"),
               HasSubstr("SolverTwo (rank 1 of 2)"));
 }
 
 TEST(TetherRun, NamesTheParticipantThatFailedInsideAnMpiJob) {
   for (const std::string header : {"", "launch = mpmd\n"}) {
-    const Case c("run-mpi-crash" + std::to_string(header.size()), dummiesConfig, "m2n:mpi");
+    const ExchangeCase c("run-mpi-crash" + std::to_string(header.size()), dummiesConfig, "m2n:mpi");
     const std::string file =
         writeMpiCase(c, header, 1, crashing + " precice-config.xml after-initialize");
     const Finished r = wait(start({TETHER_CLI, "run", file}, c.log("run"), mpiEnvironment), 90);

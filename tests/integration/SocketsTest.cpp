@@ -1,6 +1,7 @@
 // m2n:sockets between two real processes: the solverdummies, a stale address file, a partner that
 // crashes, a partner that never comes.
 #include "CoupledRun.hpp"
+#include "ExchangeCase.hpp"
 #include "ProcessRunner.hpp"
 
 #include <gmock/gmock.h>
@@ -18,31 +19,10 @@ namespace {
 const std::string dummy = SOLVERDUMMY;
 const std::string crashing = CRASHING_PARTICIPANT;
 
-// A fresh directory with the solverdummies config whose exchange directory lies inside it.
-struct Case {
-  std::filesystem::path dir, config, exchange;
-  explicit Case(const std::string& name) {
-    dir = std::filesystem::temp_directory_path() / ("tether-sockets-" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    exchange = dir / "exchange";
-    std::ifstream in(std::string(TETHER_SOURCE_DIR) +
-                     "/tutorials/solverdummies/precice-config.xml");
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string xml =
-        std::regex_replace(text.str(), std::regex("exchange-directory=\"[^\"]*\""),
-                           "exchange-directory=\"" + exchange.string() + "\"");
-    config = dir / "precice-config.xml";
-    std::ofstream(config) << xml;
-  }
-  std::string log(const std::string& name) const { return (dir / (name + ".log")).string(); }
-};
-
 } // namespace
 
 TEST(Sockets, SolverdummiesInTwoProcesses) {
-  const Case c("dummies");
+  const ExchangeCase c("dummies");
   const Process one = start({dummy, c.config.string(), "SolverOne"}, c.log("one"));
   const Process two = start({dummy, c.config.string(), "SolverTwo"}, c.log("two"));
   const Finished a = wait(one, 60), b = wait(two, 60);
@@ -58,7 +38,7 @@ TEST(Sockets, SolverdummiesInTwoProcesses) {
 }
 
 TEST(Sockets, AStaleAddressFileNeitherHangsNorMisconnects) {
-  const Case c("stale");
+  const ExchangeCase c("stale");
   std::filesystem::create_directories(c.exchange);
   // A crashed earlier run left its address: a port nobody listens on, an old nonce.
   std::ofstream(c.exchange / "tether-SolverOne-SolverTwo.address") << "127.0.0.1 1 42\n";
@@ -72,7 +52,7 @@ TEST(Sockets, AStaleAddressFileNeitherHangsNorMisconnects) {
 }
 
 TEST(Sockets, ACrashedPartnerEndsTheSurvivorWithAClearError) {
-  const Case c("crash");
+  const ExchangeCase c("crash");
   const Process one = start({dummy, c.config.string(), "SolverOne"}, c.log("one"));
   const Process two = start({crashing, c.config.string(), "after-initialize"}, c.log("two"));
   const Finished b = wait(two, 60);
@@ -85,7 +65,7 @@ TEST(Sockets, ACrashedPartnerEndsTheSurvivorWithAClearError) {
 }
 
 TEST(Sockets, APartnerThatNeverComesTimesOutNamingItAndTheExchangeDirectory) {
-  const Case c("missing");
+  const ExchangeCase c("missing");
   const Process two =
       start({dummy, c.config.string(), "SolverTwo"}, c.log("two"), {"TETHER_CONNECT_TIMEOUT=2"});
   const Finished b = wait(two, 30);
@@ -96,7 +76,7 @@ TEST(Sockets, APartnerThatNeverComesTimesOutNamingItAndTheExchangeDirectory) {
 }
 
 namespace {
-std::string writeCase(const Case& c, const std::string& secondCommand) {
+std::string writeCase(const ExchangeCase& c, const std::string& secondCommand) {
   const auto path = c.dir / "dummies.case";
   std::ofstream(path) << "# test case\ntimeout = 60\n"
                       << "participant = SolverOne\ncommand = " << dummy
@@ -107,7 +87,7 @@ std::string writeCase(const Case& c, const std::string& secondCommand) {
 } // namespace
 
 TEST(TetherRun, CouplesTheSolverdummiesOverSocketsFromOneCommand) {
-  const Case c("run");
+  const ExchangeCase c("run");
   const std::string file = writeCase(c, dummy + " precice-config.xml SolverTwo");
   const Finished r = wait(start({TETHER_CLI, "run", file}, c.log("run")), 60);
   EXPECT_EQ(r.exitCode, 0) << r.output;
@@ -118,7 +98,7 @@ TEST(TetherRun, CouplesTheSolverdummiesOverSocketsFromOneCommand) {
 }
 
 TEST(TetherRun, StopsEverythingAndNamesTheParticipantThatFailed) {
-  const Case c("run-crash");
+  const ExchangeCase c("run-crash");
   const std::string file = writeCase(c, crashing + " precice-config.xml after-initialize");
   const Finished r = wait(start({TETHER_CLI, "run", file}, c.log("run")), 60);
   EXPECT_FALSE(r.timedOut);
@@ -129,7 +109,7 @@ TEST(TetherRun, StopsEverythingAndNamesTheParticipantThatFailed) {
 }
 
 TEST(TetherRun, BadCaseFilesAreErrorsWithTheLine) {
-  const Case c("run-bad");
+  const ExchangeCase c("run-bad");
   const auto path = c.dir / "bad.case";
   std::ofstream(path) << "participant = A\ncomand = true\n";
   const Finished r = wait(start({TETHER_CLI, "run", path.string()}, c.log("run")), 30);

@@ -7,3 +7,9 @@ target_link_libraries(solverdummy PRIVATE solverdummy_lib tether_warnings)
 add_executable(solverdummies-coupled solverdummies_coupled.cpp)
 target_link_libraries(solverdummies-coupled PRIVATE solverdummy_lib tether_warnings Threads::Threads)
 install(TARGETS solverdummy solverdummies-coupled RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The same protocol in C through Tether's C API (adapters/c).
+add_executable(solverdummy-c c/solverdummy.c)
+set_target_properties(solverdummy-c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(solverdummy-c PRIVATE Tether::tetherc tether_warnings)
+install(TARGETS solverdummy-c RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

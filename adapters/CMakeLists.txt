@@ -1,0 +1,2 @@
+# Bindings of tether::Participant for other languages (issue #10).
+add_subdirectory(c)

@@ -19,6 +19,17 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+# Fortran only for the Fortran module and its solverdummy (adapters/fortran): optional, so that a
+# machine without gfortran still builds everything else (scripts/install-dependencies installs it).
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  enable_language(Fortran)
+  set(TETHER_HAVE_FORTRAN ON)
+else()
+  message(STATUS "No Fortran compiler: the Fortran module (adapters/fortran) is not built")
+  set(TETHER_HAVE_FORTRAN OFF)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(LibXml2 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)

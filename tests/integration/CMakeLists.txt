@@ -23,6 +23,11 @@ target_compile_definitions(test-integration PRIVATE
   FLOW_SOLVER="$<TARGET_FILE:flow-solver>"
   PITCHING_STRUCTURE="$<TARGET_FILE:pitching-structure>"
   MPIRUN="${MPIEXEC_EXECUTABLE}")
+if(TETHER_HAVE_FORTRAN)
+  target_compile_definitions(test-integration PRIVATE
+    SOLVERDUMMY_FORTRAN="$<TARGET_FILE:solverdummy-fortran>")
+  add_dependencies(test-integration solverdummy-fortran)
+endif()
 add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy solverdummy-c crashing-participant
                  distributed-participant flow-solver pitching-structure)
 

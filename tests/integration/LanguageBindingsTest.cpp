@@ -1,6 +1,7 @@
-// The language bindings (adapters/): each language's solverdummy coupled with the C++ one over
-// m2n:sockets, in both roles, must give exactly the C++ pair's results; and a binding's error
-// reaches the user as a message naming the function and the cause, with a failing exit status.
+// The language bindings (adapters/): the C and Fortran solverdummies coupled with the C++ one
+// (and with each other) over m2n:sockets, in both roles, must give exactly the C++ pair's results;
+// and a binding's error reaches the user as a message naming the function and the cause, with a
+// failing exit status.
 #include "ExchangeCase.hpp"
 #include "ProcessRunner.hpp"
 
@@ -14,6 +15,9 @@ namespace {
 
 const std::string cxxDummy = SOLVERDUMMY;
 const std::string cDummy = SOLVERDUMMY_C;
+#ifdef SOLVERDUMMY_FORTRAN
+const std::string fortranDummy = SOLVERDUMMY_FORTRAN;
+#endif
 
 void expectTheSolverdummyResults(const std::string& one, const std::string& two,
                                  const std::string& label) {
@@ -39,6 +43,22 @@ TEST(LanguageBindings, CSolverdummyCouplesWithTheCxxOneInBothRoles) {
 TEST(LanguageBindings, TwoCSolverdummiesCouple) {
   expectTheSolverdummyResults(cDummy, cDummy, "c-c");
 }
+
+#ifdef SOLVERDUMMY_FORTRAN
+TEST(LanguageBindings, FortranSolverdummyCouplesWithTheCxxAndCOnes) {
+  expectTheSolverdummyResults(fortranDummy, cxxDummy, "fortran-cxx");
+  expectTheSolverdummyResults(cxxDummy, fortranDummy, "cxx-fortran");
+  expectTheSolverdummyResults(cDummy, fortranDummy, "c-fortran");
+}
+
+TEST(LanguageBindings, AFortranErrorNamesTheFileAndFails) {
+  const ExchangeCase c("bindings-fortran-error");
+  const Finished missing = wait(
+      start({fortranDummy, (c.dir / "missing.xml").string(), "SolverOne"}, c.log("missing")), 30);
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_THAT(missing.output, HasSubstr("missing.xml: cannot open the configuration file"));
+}
+#endif
 
 TEST(LanguageBindings, ACErrorNamesTheFunctionAndTheFileAndFails) {
   const ExchangeCase c("bindings-c-error");

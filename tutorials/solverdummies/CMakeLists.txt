@@ -13,3 +13,10 @@ add_executable(solverdummy-c c/solverdummy.c)
 set_target_properties(solverdummy-c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
 target_link_libraries(solverdummy-c PRIVATE Tether::tetherc tether_warnings)
 install(TARGETS solverdummy-c RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ... and in Fortran through the Fortran module (adapters/fortran), when there is a compiler.
+if(TETHER_HAVE_FORTRAN)
+  add_executable(solverdummy-fortran fortran/solverdummy.f90)
+  target_link_libraries(solverdummy-fortran PRIVATE Tether::tetherf)
+  install(TARGETS solverdummy-fortran RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

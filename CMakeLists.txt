@@ -36,6 +36,19 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+# Python bindings (adapters/python): optional, like Fortran. Built for Debian's python3 (the one
+# with python3-numpy, which the tests and tutorials run), not a pyenv or venv earlier in PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development_FOUND)
+  set(TETHER_HAVE_PYTHON ON)
+else()
+  message(STATUS "No pybind11 or Python headers: the Python module (adapters/python) is not built")
+  set(TETHER_HAVE_PYTHON OFF)
+endif()
 # PETSc is needed by the flow participant; found here so a missing install fails at configure time.
 pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc)
 

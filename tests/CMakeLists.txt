@@ -46,3 +46,11 @@ set_tests_properties(flow.parallel_two_ranks PROPERTIES TIMEOUT 300 LABELS "inte
 add_test(NAME install.find_package_and_pkg_config
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check-install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.find_package_and_pkg_config PROPERTIES TIMEOUT 300 LABELS "integration")
+
+# The Python module's own checks (adapters/python/tests): shapes, exceptions, version.
+if(TETHER_HAVE_PYTHON)
+  add_test(NAME adapters.python_module
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/adapters/python/tests/test_tether_module.py)
+  set_tests_properties(adapters.python_module PROPERTIES TIMEOUT 60 LABELS "unit"
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

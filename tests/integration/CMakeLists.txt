@@ -23,6 +23,10 @@ target_compile_definitions(test-integration PRIVATE
   FLOW_SOLVER="$<TARGET_FILE:flow-solver>"
   PITCHING_STRUCTURE="$<TARGET_FILE:pitching-structure>"
   MPIRUN="${MPIEXEC_EXECUTABLE}")
+if(TETHER_HAVE_PYTHON)
+  target_compile_definitions(test-integration PRIVATE TETHER_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(test-integration tether_python)
+endif()
 if(TETHER_HAVE_FORTRAN)
   target_compile_definitions(test-integration PRIVATE
     SOLVERDUMMY_FORTRAN="$<TARGET_FILE:solverdummy-fortran>")

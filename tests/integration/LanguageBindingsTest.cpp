@@ -8,6 +8,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <tuple>
+
 using ::testing::HasSubstr;
 using namespace tether::testing;
 
@@ -18,10 +22,20 @@ const std::string cDummy = SOLVERDUMMY_C;
 #ifdef SOLVERDUMMY_FORTRAN
 const std::string fortranDummy = SOLVERDUMMY_FORTRAN;
 #endif
+#ifdef TETHER_PYTHON_DIR
+// The Python solverdummy through a wrapper script that sets PYTHONPATH to the build tree's module.
+std::string pythonDummy(const ExchangeCase& c) {
+  const std::string wrapper = (c.dir / "solverdummy-python").string();
+  std::ofstream(wrapper) << "#!/bin/sh\nPYTHONPATH=" << TETHER_PYTHON_DIR
+                         << " exec /usr/bin/python3 " << TETHER_SOURCE_DIR
+                         << "/tutorials/solverdummies/python/solverdummy.py \"$@\"\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  return wrapper;
+}
+#endif
 
-void expectTheSolverdummyResults(const std::string& one, const std::string& two,
-                                 const std::string& label) {
-  const ExchangeCase c("bindings-" + label);
+void expectTheSolverdummyResults(const ExchangeCase& c, const std::string& one,
+                                 const std::string& two, const std::string& label) {
   const Process first = start({one, c.config.string(), "SolverOne"}, c.log("one"));
   const Process second = start({two, c.config.string(), "SolverTwo"}, c.log("two"));
   const Finished a = wait(first, 60), b = wait(second, 60);
@@ -33,6 +47,12 @@ void expectTheSolverdummyResults(const std::string& one, const std::string& two,
   EXPECT_THAT(b.output, HasSubstr("SolverTwo: 2 time windows, 4 solver calls, 2 repeated "
                                   "iterations; last values read: 7 7 7 7 7 7 7 7 7\n"))
       << label;
+}
+
+void expectTheSolverdummyResults(const std::string& one, const std::string& two,
+                                 const std::string& label) {
+  const ExchangeCase c("bindings-" + label);
+  expectTheSolverdummyResults(c, one, two, label);
 }
 
 TEST(LanguageBindings, CSolverdummyCouplesWithTheCxxOneInBothRoles) {
@@ -57,6 +77,28 @@ TEST(LanguageBindings, AFortranErrorNamesTheFileAndFails) {
       start({fortranDummy, (c.dir / "missing.xml").string(), "SolverOne"}, c.log("missing")), 30);
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_THAT(missing.output, HasSubstr("missing.xml: cannot open the configuration file"));
+}
+#endif
+
+#ifdef TETHER_PYTHON_DIR
+TEST(LanguageBindings, PythonSolverdummyCouplesWithTheCxxAndCOnes) {
+  for (const auto& [one, two, label] : {std::tuple{std::string("python"), cxxDummy, "python-cxx"},
+                                        std::tuple{cxxDummy, std::string("python"), "cxx-python"},
+                                        std::tuple{cDummy, std::string("python"), "c-python"}}) {
+    const ExchangeCase c(std::string("bindings-") + label);
+    const std::string python = pythonDummy(c);
+    expectTheSolverdummyResults(c, one == "python" ? python : one, two == "python" ? python : two,
+                                label);
+  }
+}
+
+TEST(LanguageBindings, APythonErrorIsAnExceptionWithTheMessage) {
+  const ExchangeCase c("bindings-python-error");
+  const Finished missing = wait(
+      start({pythonDummy(c), (c.dir / "missing.xml").string(), "SolverOne"}, c.log("missing")), 30);
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_THAT(missing.output, HasSubstr("solverdummy.py: " + (c.dir / "missing.xml").string() +
+                                        ": cannot open the configuration file"));
 }
 #endif
 

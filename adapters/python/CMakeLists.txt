@@ -1,0 +1,9 @@
+# Python bindings (pybind11): the module `tether`, written to build/python so that
+# PYTHONPATH=build/python python3 -c "import tether" works from the build tree.
+# NO_EXTRAS: no LTO (a serial link step and a warning for nothing here) and no stripping.
+pybind11_add_module(tether_python NO_EXTRAS src/tether_python.cpp)
+set_target_properties(tether_python PROPERTIES OUTPUT_NAME tether
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(tether_python PRIVATE Tether::tether)
+install(TARGETS tether_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+

@@ -4,8 +4,11 @@ Two estimates, whose spread is reported as the uncertainty:
   * logarithmic decrement over successive peaks: delta = ln(x_k / x_k+1),
     zeta = delta / sqrt(4 pi^2 + delta^2) (each pair of peaks; mean and spread);
   * matrix pencil (Hua & Sarkar 1990, IEEE Trans. ASSP 38(5)): the samples as a sum of damped
-    exponentials z_i^k, the poles from the pencil of a truncated Hankel SVD; the dominant mode
-    is the pole with the largest amplitude, zeta = -Re(s) / |s| with s = ln(z) / dt.
+    exponentials a_i z_i^k, the poles from the pencil of a truncated Hankel SVD; the dominant
+    mode is the oscillating pole of largest amplitude |a| among those with zeta < 0.5, with
+    zeta = -Re(s) / |s| and s = ln(z) / dt. A pole damped more than that is not a vibration mode
+    but a transient (the settling after the excitation, a drift) that decays within about a
+    cycle; it can start larger than the mode and must not be reported as the flutter mode.
 """
 import math
 
@@ -43,6 +46,10 @@ def log_decrement(t, x):
     return float(np.mean(zetas)), float(np.std(zetas)), float(frequency), len(peaks)
 
 
+# Poles damped at least this much are transients, not modes (see the module's docstring).
+TRANSIENT_ZETA = 0.5
+
+
 def matrix_pencil(t, x, modes=4, max_samples=600):
     """(zeta, frequency Hz, amplitude) of the dominant oscillating pole."""
     x = np.asarray(x, dtype=float) - np.mean(x)
@@ -63,8 +70,11 @@ def matrix_pencil(t, x, modes=4, max_samples=600):
         s = np.log(z) / dt
         if s.imag <= 0:  # one of each conjugate pair; drop non-oscillating poles
             continue
+        zeta = float(-s.real / abs(s))
+        if zeta >= TRANSIENT_ZETA:
+            continue
         if best is None or abs(a) > best[2]:
-            best = (float(-s.real / abs(s)), float(s.imag / (2 * math.pi)), float(abs(a)))
+            best = (zeta, float(s.imag / (2 * math.pi)), float(abs(a)))
     return best if best else (math.nan, math.nan, 0.0)
 
 

@@ -40,6 +40,11 @@ class Search:
             t, x = read_history(os.path.join(folder, self.args.history), self.args.column,
                                 self.args.after, self.args.time_column)
             stored.update(damping(t, x, getattr(self.args, "pencil_modes", 4)))
+        self.save()  # the file always holds this analysis, even if no run is left to do
+
+    def save(self):
+        with open(self.results_path, "w") as f:
+            json.dump(self.results, f, indent=1)
 
     def key(self, vstar):
         return f"{vstar:.6f}"
@@ -75,8 +80,7 @@ class Search:
             self.results[self.key(r["vstar"])] = r
             print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} (log-dec {r['log_decrement_zeta']:+.5f}), "
                   f"f {r['frequency']:.2f} Hz, {r['seconds']:.0f} s", flush=True)
-        with open(self.results_path, "w") as f:
-            json.dump(self.results, f, indent=1)
+        self.save()
         return done
 
     def crossings(self):

@@ -37,6 +37,16 @@ def main():
     print(f"two modes: pencil {r['zeta']:+.6f} at {r['frequency']:.3f} Hz (expected +0.01 at ~10 Hz)")
     if abs(r["zeta"] - 0.01) > 5e-4 or abs(r["frequency"] - 10.0) > 0.05:
         failures.append(f"two-mode signal: {r['zeta']}, {r['frequency']}")
+    # A large, heavily damped transient (zeta 0.9 at 4 Hz: the settling after the excitation)
+    # on top of a weakly damped oscillation: the pencil must report the oscillation — the one
+    # that carries the energy of the record — not the transient that starts larger.
+    t = np.arange(0, 0.12, 0.002)
+    x = (np.exp(-0.002 * 2 * math.pi * 20.8 * t) * np.sin(2 * math.pi * 20.8 * t)
+         + 8.0 * np.exp(-0.9 * 2 * math.pi * 4.0 * t) * np.cos(2 * math.pi * 4.0 * math.sqrt(1 - 0.81) * t))
+    r = damping(t, x, modes=6)
+    print(f"settling transient: pencil {r['zeta']:+.6f} at {r['frequency']:.3f} Hz (expected +0.002 at 20.8 Hz)")
+    if abs(r["zeta"] - 0.002) > 2e-3 or abs(r["frequency"] - 20.8) > 0.1:
+        failures.append(f"settling transient picked: {r['zeta']}, {r['frequency']}")
     # A history with a leading comment line (structure-modal writes the monitored point there).
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "history.csv")

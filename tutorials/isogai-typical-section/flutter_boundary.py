@@ -49,6 +49,7 @@ def main():
     p.add_argument("--periods", type=float, default=10)
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--workdir", default=os.path.join(HERE, "runs"))
+    p.add_argument("--build", default=os.path.join(HERE, "..", "..", "build"), help="Tether build folder")
     p.add_argument("--extra", default="", help="more isogai_case.py options, e.g. '--acceleration iqn-ils'")
     args = p.parse_args()
     rows = []
@@ -56,7 +57,7 @@ def main():
     for mach in args.mach:
         work = os.path.join(args.workdir, f"M{mach:.3f}")
         runner = (f"{os.path.join(HERE, 'isogai_case.py')} --mach {mach} --vstar {{vstar}} --out {{dir}} "
-                  f"--mesh {args.mesh} --periods {args.periods} {args.extra}")
+                  f"--mesh {args.mesh} --periods {args.periods} --build {os.path.abspath(args.build)} {args.extra}")
         started = time.time()
         code = subprocess.call([FLUTTER, "search", "--runner", runner, "--start", str(START.get(mach, 0.6)),
                                 "--workdir", work, "--after", str(RELEASE), "--jobs", str(args.jobs)])

@@ -183,6 +183,9 @@ command = {os.path.abspath(os.path.join(args.build, 'participants', 'structure',
         with open(os.path.join(args.out, name), "w") as f:
             f.write(text)
     tether = os.path.join(args.build, "coupling-lib", "tools", "tether")
+    if not os.path.exists(tether):
+        sys.exit(f"isogai_case.py: no Tether build in {os.path.abspath(args.build)} "
+                 f"({tether} is missing): run scripts/build first or pass --build DIR")
     result = subprocess.run([tether, "run", "run.case"], cwd=args.out)
     sys.exit(result.returncode)
 

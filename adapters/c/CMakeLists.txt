@@ -3,6 +3,6 @@ add_library(tetherc SHARED src/tetherc.cpp)
 add_library(Tether::tetherc ALIAS tetherc)
 target_include_directories(tetherc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(tetherc PUBLIC Tether::tether PRIVATE tether_warnings)
+target_link_libraries(tetherc PUBLIC Tether::tether PRIVATE MPI::MPI_CXX tether_warnings)
 install(TARGETS tetherc LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/tether/tetherc.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tether)

@@ -5,6 +5,9 @@ file(GLOB TETHER_INTEGRATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 # A participant that crashes on purpose, for the tests of a dying partner.
 add_executable(crashing-participant crashing_participant.cpp)
 target_link_libraries(crashing-participant PRIVATE Tether::tether tether_warnings)
+# The C API called in a wrong order, for the messages of LanguageBindingsTest.
+add_executable(c-api-misuse c_api_misuse.c)
+target_link_libraries(c-api-misuse PRIVATE Tether::tetherc)
 # Both sides of a small nonlinear coupled problem, run on 1 + 1 and N + M ranks by MpiTest.
 add_executable(distributed-participant distributed_participant.cpp)
 target_link_libraries(distributed-participant PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)
@@ -18,6 +21,7 @@ target_compile_definitions(test-integration PRIVATE
   SOLVERDUMMIES_COUPLED="$<TARGET_FILE:solverdummies-coupled>"
   SOLVERDUMMY="$<TARGET_FILE:solverdummy>"
   SOLVERDUMMY_C="$<TARGET_FILE:solverdummy-c>"
+  C_API_MISUSE="$<TARGET_FILE:c-api-misuse>"
   CRASHING_PARTICIPANT="$<TARGET_FILE:crashing-participant>"
   DISTRIBUTED_PARTICIPANT="$<TARGET_FILE:distributed-participant>"
   FLOW_SOLVER="$<TARGET_FILE:flow-solver>"
@@ -32,7 +36,7 @@ if(TETHER_HAVE_FORTRAN)
     SOLVERDUMMY_FORTRAN="$<TARGET_FILE:solverdummy-fortran>")
   add_dependencies(test-integration solverdummy-fortran)
 endif()
-add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy solverdummy-c crashing-participant
+add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy solverdummy-c c-api-misuse crashing-participant
                  distributed-participant flow-solver pitching-structure)
 
 # The Isogai tutorial's quick variant (coarse mesh, M 0.825): damped 20 % below the coarse mesh's

@@ -116,4 +116,18 @@ TEST(LanguageBindings, ACErrorNamesTheFunctionAndTheFileAndFails) {
   EXPECT_THAT(unknown.output, HasSubstr("SolverThree"));
 }
 
+TEST(LanguageBindings, CallsOutOfOrderNameTheFunctionAndTheFix) {
+  const ExchangeCase c("bindings-c-misuse");
+  const Finished early = wait(start({C_API_MISUSE, "before-create"}, c.log("early")), 30);
+  EXPECT_EQ(early.exitCode, 1);
+  EXPECT_THAT(early.output, HasSubstr("tetherc: tetherc_initialize: no participant: call "
+                                      "tetherc_createParticipant before tetherc_initialize"));
+  const Finished twice =
+      wait(start({C_API_MISUSE, "finalize-twice", c.config.string()}, c.log("twice")), 30);
+  EXPECT_EQ(twice.exitCode, 1);
+  EXPECT_THAT(twice.output, HasSubstr("tetherc: tetherc_finalize: no participant: call "
+                                      "tetherc_createParticipant before tetherc_finalize (or "
+                                      "tetherc_finalize was called twice)"));
+}
+
 } // namespace

@@ -3,6 +3,8 @@
 // exceptions must not unwind through C frames, and a C solver has no way to handle them.
 #include "tether/tetherc.h"
 
+#include <mpi.h>
+
 #include <tether/Version.hpp>
 #include <tether/tether.hpp>
 
@@ -28,9 +30,11 @@ tether::Participant& current(const char* function) {
   return *participant;
 }
 
-template <class Body> auto guarded(const char* function, Body&& body) -> decltype(body()) {
+// Runs body(function): the body names the entry point through its argument, since __func__
+// inside a lambda is the lambda's own "operator()".
+template <class Body> auto guarded(const char* function, Body&& body) -> decltype(body(function)) {
   try {
-    return body();
+    return body(function);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tetherc: %s: %s\n", function, e.what());
   } catch (...) {
@@ -45,6 +49,12 @@ std::size_t count(int size, const char* what) {
     throw std::invalid_argument(std::string("negative number of ") + what + " (" +
                                 std::to_string(size) + ")");
   return static_cast<std::size_t>(size);
+}
+
+const char* name(const char* text, const char* what) {
+  if (text == nullptr)
+    throw std::invalid_argument(std::string("the ") + what + " is a null pointer");
+  return text;
 }
 
 std::size_t meshDimensions(const tether::Participant& p, const char* meshName) {
@@ -62,95 +72,115 @@ extern "C" {
 
 void tetherc_createParticipant(const char* participantName, const char* configFileName,
                                int solverProcessIndex, int solverProcessSize) {
-  guarded(__func__, [&] {
+  guarded(__func__, [&](const char*) {
     if (participant)
       throw std::logic_error("a participant exists already: one per process");
-    participant = std::make_unique<tether::Participant>(participantName, configFileName,
-                                                        solverProcessIndex, solverProcessSize);
+    participant = std::make_unique<tether::Participant>(
+        name(participantName, "participant name"), name(configFileName, "configuration file name"),
+        solverProcessIndex, solverProcessSize);
   });
 }
 
 void tetherc_createParticipant_withCommunicator(const char* participantName,
                                                 const char* configFileName, int solverProcessIndex,
                                                 int solverProcessSize, void* communicator) {
-  guarded(__func__, [&] {
+  guarded(__func__, [&](const char*) {
     if (participant)
       throw std::logic_error("a participant exists already: one per process");
     participant = std::make_unique<tether::Participant>(
-        participantName, configFileName, solverProcessIndex, solverProcessSize, communicator);
+        name(participantName, "participant name"), name(configFileName, "configuration file name"),
+        solverProcessIndex, solverProcessSize, communicator);
   });
 }
 
+void tetherc_createParticipant_withFortranCommunicator(const char* participantName,
+                                                       const char* configFileName,
+                                                       int solverProcessIndex,
+                                                       int solverProcessSize,
+                                                       int fortranCommunicator) {
+  // The C handle must outlive the call: keep it beside the participant (one per process).
+  static MPI_Comm communicator;
+  communicator = MPI_Comm_f2c(static_cast<MPI_Fint>(fortranCommunicator));
+  tetherc_createParticipant_withCommunicator(participantName, configFileName, solverProcessIndex,
+                                             solverProcessSize, &communicator);
+}
+
 void tetherc_initialize(void) {
-  guarded(__func__, [&] { current(__func__).initialize(); });
+  guarded(__func__, [&](const char* fn) { current(fn).initialize(); });
 }
 
 void tetherc_advance(double computedTimeStepSize) {
-  guarded(__func__, [&] { current(__func__).advance(computedTimeStepSize); });
+  guarded(__func__, [&](const char* fn) { current(fn).advance(computedTimeStepSize); });
 }
 
 void tetherc_finalize(void) {
-  guarded(__func__, [&] {
-    current(__func__).finalize();
+  guarded(__func__, [&](const char* fn) {
+    current(fn).finalize();
     participant.reset();
   });
 }
 
 int tetherc_getMeshDimensions(const char* meshName) {
-  return guarded(__func__, [&] { return current(__func__).getMeshDimensions(meshName); });
+  return guarded(__func__, [&](const char* fn) { return current(fn).getMeshDimensions(meshName); });
 }
 
 int tetherc_getDataDimensions(const char* meshName, const char* dataName) {
-  return guarded(__func__, [&] { return current(__func__).getDataDimensions(meshName, dataName); });
+  return guarded(__func__,
+                 [&](const char* fn) { return current(fn).getDataDimensions(meshName, dataName); });
 }
 
 int tetherc_isCouplingOngoing(void) {
-  return guarded(__func__, [&] { return current(__func__).isCouplingOngoing() ? 1 : 0; });
+  return guarded(__func__, [&](const char* fn) { return current(fn).isCouplingOngoing() ? 1 : 0; });
 }
 
 int tetherc_isTimeWindowComplete(void) {
-  return guarded(__func__, [&] { return current(__func__).isTimeWindowComplete() ? 1 : 0; });
+  return guarded(__func__,
+                 [&](const char* fn) { return current(fn).isTimeWindowComplete() ? 1 : 0; });
 }
 
 double tetherc_getMaxTimeStepSize(void) {
-  return guarded(__func__, [&] { return current(__func__).getMaxTimeStepSize(); });
+  return guarded(__func__, [&](const char* fn) { return current(fn).getMaxTimeStepSize(); });
 }
 
 int tetherc_requiresInitialData(void) {
-  return guarded(__func__, [&] { return current(__func__).requiresInitialData() ? 1 : 0; });
+  return guarded(__func__,
+                 [&](const char* fn) { return current(fn).requiresInitialData() ? 1 : 0; });
 }
 
 int tetherc_requiresWritingCheckpoint(void) {
-  return guarded(__func__, [&] { return current(__func__).requiresWritingCheckpoint() ? 1 : 0; });
+  return guarded(__func__,
+                 [&](const char* fn) { return current(fn).requiresWritingCheckpoint() ? 1 : 0; });
 }
 
 int tetherc_requiresReadingCheckpoint(void) {
-  return guarded(__func__, [&] { return current(__func__).requiresReadingCheckpoint() ? 1 : 0; });
+  return guarded(__func__,
+                 [&](const char* fn) { return current(fn).requiresReadingCheckpoint() ? 1 : 0; });
 }
 
 int tetherc_requiresMeshConnectivityFor(const char* meshName) {
-  return guarded(__func__,
-                 [&] { return current(__func__).requiresMeshConnectivityFor(meshName) ? 1 : 0; });
+  return guarded(__func__, [&](const char* fn) {
+    return current(fn).requiresMeshConnectivityFor(meshName) ? 1 : 0;
+  });
 }
 
 void tetherc_resetMesh(const char* meshName) {
-  guarded(__func__, [&] { current(__func__).resetMesh(meshName); });
+  guarded(__func__, [&](const char* fn) { current(fn).resetMesh(meshName); });
 }
 
 int tetherc_setMeshVertex(const char* meshName, const double* position) {
-  return guarded(__func__, [&] {
-    auto& p = current(__func__);
+  return guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     return p.setMeshVertex(meshName, std::span(position, meshDimensions(p, meshName)));
   });
 }
 
 int tetherc_getMeshVertexSize(const char* meshName) {
-  return guarded(__func__, [&] { return current(__func__).getMeshVertexSize(meshName); });
+  return guarded(__func__, [&](const char* fn) { return current(fn).getMeshVertexSize(meshName); });
 }
 
 void tetherc_setMeshVertices(const char* meshName, int size, const double* positions, int* ids) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "vertices");
     p.setMeshVertices(meshName, std::span(positions, n * meshDimensions(p, meshName)),
                       std::span(ids, n));
@@ -158,62 +188,61 @@ void tetherc_setMeshVertices(const char* meshName, int size, const double* posit
 }
 
 void tetherc_setMeshEdge(const char* meshName, int firstVertexID, int secondVertexID) {
-  guarded(__func__,
-          [&] { current(__func__).setMeshEdge(meshName, firstVertexID, secondVertexID); });
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshEdge(meshName, firstVertexID, secondVertexID);
+  });
 }
 
 void tetherc_setMeshEdges(const char* meshName, int size, const int* vertices) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshEdges(meshName, std::span(vertices, 2 * count(size, "edges")));
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshEdges(meshName, std::span(vertices, 2 * count(size, "edges")));
   });
 }
 
 void tetherc_setMeshTriangle(const char* meshName, int firstVertexID, int secondVertexID,
                              int thirdVertexID) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshTriangle(meshName, firstVertexID, secondVertexID, thirdVertexID);
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshTriangle(meshName, firstVertexID, secondVertexID, thirdVertexID);
   });
 }
 
 void tetherc_setMeshTriangles(const char* meshName, int size, const int* vertices) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshTriangles(meshName, std::span(vertices, 3 * count(size, "triangles")));
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshTriangles(meshName, std::span(vertices, 3 * count(size, "triangles")));
   });
 }
 
 void tetherc_setMeshQuad(const char* meshName, int firstVertexID, int secondVertexID,
                          int thirdVertexID, int fourthVertexID) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshQuad(meshName, firstVertexID, secondVertexID, thirdVertexID,
-                                  fourthVertexID);
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshQuad(meshName, firstVertexID, secondVertexID, thirdVertexID, fourthVertexID);
   });
 }
 
 void tetherc_setMeshQuads(const char* meshName, int size, const int* vertices) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshQuads(meshName, std::span(vertices, 4 * count(size, "quads")));
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshQuads(meshName, std::span(vertices, 4 * count(size, "quads")));
   });
 }
 
 void tetherc_setMeshTetrahedron(const char* meshName, int firstVertexID, int secondVertexID,
                                 int thirdVertexID, int fourthVertexID) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshTetrahedron(meshName, firstVertexID, secondVertexID, thirdVertexID,
-                                         fourthVertexID);
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshTetrahedron(meshName, firstVertexID, secondVertexID, thirdVertexID,
+                                   fourthVertexID);
   });
 }
 
 void tetherc_setMeshTetrahedra(const char* meshName, int size, const int* vertices) {
-  guarded(__func__, [&] {
-    current(__func__).setMeshTetrahedra(meshName,
-                                        std::span(vertices, 4 * count(size, "tetrahedra")));
+  guarded(__func__, [&](const char* fn) {
+    current(fn).setMeshTetrahedra(meshName, std::span(vertices, 4 * count(size, "tetrahedra")));
   });
 }
 
 void tetherc_writeData(const char* meshName, const char* dataName, int size, const int* ids,
                        const double* values) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "vertices");
     p.writeData(meshName, dataName, std::span(ids, n),
                 std::span(values, n * dataDimensions(p, meshName, dataName)));
@@ -222,8 +251,8 @@ void tetherc_writeData(const char* meshName, const char* dataName, int size, con
 
 void tetherc_readData(const char* meshName, const char* dataName, int size, const int* ids,
                       double relativeReadTime, double* values) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "vertices");
     p.readData(meshName, dataName, std::span(ids, n), relativeReadTime,
                std::span(values, n * dataDimensions(p, meshName, dataName)));
@@ -232,8 +261,8 @@ void tetherc_readData(const char* meshName, const char* dataName, int size, cons
 
 void tetherc_writeAndMapData(const char* meshName, const char* dataName, int size,
                              const double* coordinates, const double* values) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "points");
     p.writeAndMapData(meshName, dataName, std::span(coordinates, n * meshDimensions(p, meshName)),
                       std::span(values, n * dataDimensions(p, meshName, dataName)));
@@ -242,8 +271,8 @@ void tetherc_writeAndMapData(const char* meshName, const char* dataName, int siz
 
 void tetherc_mapAndReadData(const char* meshName, const char* dataName, int size,
                             const double* coordinates, double relativeReadTime, double* values) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "points");
     p.mapAndReadData(meshName, dataName, std::span(coordinates, n * meshDimensions(p, meshName)),
                      relativeReadTime,
@@ -252,16 +281,16 @@ void tetherc_mapAndReadData(const char* meshName, const char* dataName, int size
 }
 
 void tetherc_setMeshAccessRegion(const char* meshName, const double* boundingBox) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     p.setMeshAccessRegion(meshName, std::span(boundingBox, 2 * meshDimensions(p, meshName)));
   });
 }
 
 void tetherc_getMeshVertexIDsAndCoordinates(const char* meshName, int size, int* ids,
                                             double* coordinates) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "vertices");
     p.getMeshVertexIDsAndCoordinates(meshName, std::span(ids, n),
                                      std::span(coordinates, n * meshDimensions(p, meshName)));
@@ -269,15 +298,15 @@ void tetherc_getMeshVertexIDsAndCoordinates(const char* meshName, int size, int*
 }
 
 int tetherc_requiresGradientDataFor(const char* meshName, const char* dataName) {
-  return guarded(__func__, [&] {
-    return current(__func__).requiresGradientDataFor(meshName, dataName) ? 1 : 0;
+  return guarded(__func__, [&](const char* fn) {
+    return current(fn).requiresGradientDataFor(meshName, dataName) ? 1 : 0;
   });
 }
 
 void tetherc_writeGradientData(const char* meshName, const char* dataName, int size, const int* ids,
                                const double* gradients) {
-  guarded(__func__, [&] {
-    auto& p = current(__func__);
+  guarded(__func__, [&](const char* fn) {
+    auto& p = current(fn);
     const std::size_t n = count(size, "vertices");
     p.writeGradientData(meshName, dataName, std::span(ids, n),
                         std::span(gradients, n * dataDimensions(p, meshName, dataName) *
@@ -286,11 +315,11 @@ void tetherc_writeGradientData(const char* meshName, const char* dataName, int s
 }
 
 void tetherc_startProfilingSection(const char* sectionName) {
-  guarded(__func__, [&] { current(__func__).startProfilingSection(sectionName); });
+  guarded(__func__, [&](const char* fn) { current(fn).startProfilingSection(sectionName); });
 }
 
 void tetherc_stopLastProfilingSection(void) {
-  guarded(__func__, [&] { current(__func__).stopLastProfilingSection(); });
+  guarded(__func__, [&](const char* fn) { current(fn).stopLastProfilingSection(); });
 }
 
 const char* tetherc_getVersionInformation(void) {

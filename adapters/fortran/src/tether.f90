@@ -7,7 +7,7 @@
 !
 ! Errors end the program with exit status 1 and a message naming the C function, as in C.
 module tether
-  use, intrinsic :: iso_c_binding, only: c_char, c_int, c_double, c_null_char, c_ptr
+  use, intrinsic :: iso_c_binding, only: c_char, c_int, c_double, c_null_char
   implicit none
   private
 
@@ -37,11 +37,10 @@ module tether
       integer(c_int), value :: rank, size
     end subroutine
     subroutine c_create_comm(name, config, rank, size, comm) &
-        bind(C, name="tetherc_createParticipant_withCommunicator")
-      import :: c_char, c_int, c_ptr
+        bind(C, name="tetherc_createParticipant_withFortranCommunicator")
+      import :: c_char, c_int
       character(kind=c_char), dimension(*), intent(in) :: name, config
-      integer(c_int), value :: rank, size
-      type(c_ptr), value :: comm
+      integer(c_int), value :: rank, size, comm
     end subroutine
     subroutine c_initialize() bind(C, name="tetherc_initialize")
     end subroutine
@@ -234,11 +233,11 @@ contains
     call c_create(c_str(name), c_str(config), rank, size)
   end subroutine
 
-  ! comm: c_loc of the solver's MPI_Comm handle as C sees it (e.g. from MPI_Comm_f2c in C).
+  ! comm: the solver's Fortran MPI communicator handle (an INTEGER from `use mpi`; with
+  ! `use mpi_f08` pass comm%MPI_VAL), converted to C's with MPI_Comm_f2c.
   subroutine tether_create_participant_with_communicator(name, config, rank, size, comm)
     character(len=*), intent(in) :: name, config
-    integer(c_int), intent(in) :: rank, size
-    type(c_ptr), intent(in) :: comm
+    integer(c_int), intent(in) :: rank, size, comm
     call c_create_comm(c_str(name), c_str(config), rank, size, comm)
   end subroutine
 

@@ -1,8 +1,9 @@
 // Python bindings of tether::Participant (pybind11): `import tether`. Method names are the
 // snake_case ones of preCICE v3's Python bindings (pyprecice), so a pyprecice adapter can run on
 // Tether with `import tether as precice`; arrays are numpy arrays of shape (vertices, dimensions)
-// (or (vertices,) for scalar data), and errors are Python exceptions (RuntimeError) carrying the
-// library's message.
+// (or (vertices,) for scalar data), and errors are Python exceptions: RuntimeError carrying the
+// library's message, ValueError for arrays of the wrong shape. Not bound (yet): the constructor
+// with an MPI communicator (it would need mpi4py, which is not a dependency).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -150,10 +151,14 @@ PYBIND11_MODULE(tether, m) {
       .def(py::init<const std::string&, const std::string&, int, int>(),
            py::arg("participant_name"), py::arg("configuration_file_name"),
            py::arg("solver_process_index") = 0, py::arg("solver_process_size") = 1)
-      .def("initialize", [](P& s) { s.p().initialize(); })
+      // The blocking calls wait for the partner: let other Python threads (and Ctrl-C
+      // handlers) run meanwhile.
       .def(
-          "advance", [](P& s, double dt) { s.p().advance(dt); }, py::arg("computed_time_step_size"))
-      .def("finalize", &P::finalize)
+          "initialize", [](P& s) { s.p().initialize(); }, py::call_guard<py::gil_scoped_release>())
+      .def(
+          "advance", [](P& s, double dt) { s.p().advance(dt); }, py::arg("computed_time_step_size"),
+          py::call_guard<py::gil_scoped_release>())
+      .def("finalize", &P::finalize, py::call_guard<py::gil_scoped_release>())
       .def("get_mesh_dimensions",
            [](P& s, const std::string& mesh) { return s.p().getMeshDimensions(mesh); })
       .def("get_data_dimensions",
@@ -171,7 +176,10 @@ PYBIND11_MODULE(tether, m) {
       .def("reset_mesh", [](P& s, const std::string& mesh) { s.p().resetMesh(mesh); })
       .def("set_mesh_vertex",
            [](P& s, const std::string& mesh, const Doubles& position) {
-             rows(position, s.meshDims(mesh), "set_mesh_vertex position");
+             if (static_cast<std::size_t>(position.size()) != s.meshDims(mesh))
+               throw py::value_error(
+                   "set_mesh_vertex position: " + std::to_string(position.size()) +
+                   " values for a " + std::to_string(s.meshDims(mesh)) + "-dimensional mesh");
              return s.p().setMeshVertex(mesh, view(position));
            })
       .def("get_mesh_vertex_size",

@@ -47,8 +47,10 @@ class TetherModule(unittest.TestCase):
         p = tether.Participant("SolverOne", CONFIG, 0, 1)
         with self.assertRaisesRegex(ValueError, "not a whole number of rows of 3"):
             p.set_mesh_vertices("SolverOne-Mesh", np.zeros(4))
-        with self.assertRaisesRegex(ValueError, "set_mesh_vertex position"):
+        with self.assertRaisesRegex(ValueError, "set_mesh_vertex position: 2 values for a 3-dimensional"):
             p.set_mesh_vertex("SolverOne-Mesh", [1.0, 2.0])
+        with self.assertRaisesRegex(ValueError, "set_mesh_vertex position: 6 values"):
+            p.set_mesh_vertex("SolverOne-Mesh", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
         ids = p.set_mesh_vertices("SolverOne-Mesh", np.zeros((2, 3)))
         with self.assertRaisesRegex(ValueError, "2 vertex ids but 1 rows"):
             p.write_data("SolverOne-Mesh", "Data-One", ids, np.zeros(3))

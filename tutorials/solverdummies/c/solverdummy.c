@@ -34,6 +34,13 @@ int main(int argc, char** argv) {
   tetherc_setMeshVertices(mesh, vertices, positions, ids);
 
   const int dataDimensions = tetherc_getDataDimensions(mesh, writeName);
+  if (tetherc_getDataDimensions(mesh, readName) != dataDimensions) {
+    fprintf(stderr,
+            "solverdummy-c: %s and %s must have the same dimensions (the dummy writes what "
+            "it read plus one)\n",
+            writeName, readName);
+    return 1;
+  }
   const int values = vertices * dataDimensions;
   double* readValues = calloc(values, sizeof(double));
   double* writeValues = malloc(sizeof(double) * values);

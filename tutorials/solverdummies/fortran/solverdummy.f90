@@ -34,7 +34,7 @@ program solverdummy
     mesh = 'SolverTwo-Mesh'; write_name = 'Data-Two'; read_name = 'Data-One'
   end if
 
-  call tether_create_participant(name, config, 0, 1)
+  call tether_create_participant(name, config, 0_c_int, 1_c_int)
   dimensions = tether_get_mesh_dimensions(mesh)
   allocate (positions(vertices*dimensions), ids(vertices))
   do v = 0, vertices - 1
@@ -45,6 +45,11 @@ program solverdummy
   call tether_set_mesh_vertices(mesh, vertices, positions, ids)
 
   data_dimensions = tether_get_data_dimensions(mesh, write_name)
+  if (tether_get_data_dimensions(mesh, read_name) /= data_dimensions) then
+    write (0, '(5a)') 'solverdummy-fortran: ', trim(write_name), ' and ', trim(read_name), &
+      ' must have the same dimensions (the dummy writes what it read plus one)'
+    stop 1
+  end if
   allocate (read_values(vertices*data_dimensions), write_values(vertices*data_dimensions))
   read_values = 0
   do i = 0, vertices*data_dimensions - 1

@@ -24,6 +24,13 @@ void tetherc_createParticipant(const char* participantName, const char* configFi
 void tetherc_createParticipant_withCommunicator(const char* participantName,
                                                 const char* configFileName, int solverProcessIndex,
                                                 int solverProcessSize, void* communicator);
+/* As above, from Fortran: fortranCommunicator is the Fortran MPI handle (an INTEGER from
+ * `use mpi`, or comm%MPI_VAL with mpi_f08), converted with MPI_Comm_f2c. */
+void tetherc_createParticipant_withFortranCommunicator(const char* participantName,
+                                                       const char* configFileName,
+                                                       int solverProcessIndex,
+                                                       int solverProcessSize,
+                                                       int fortranCommunicator);
 void tetherc_initialize(void);
 void tetherc_advance(double computedTimeStepSize);
 /* Ends the coupling and destroys the participant. */

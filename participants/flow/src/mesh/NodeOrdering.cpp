@@ -14,6 +14,10 @@ namespace {
 struct Graph {
   std::vector<int> offsets, adjacency;
   int degree(int i) const { return offsets[i + 1] - offsets[i]; }
+  // Cuthill-McKee's order among candidates: least degree first, ties by number (deterministic).
+  bool before(int a, int b) const {
+    return degree(a) < degree(b) || (degree(a) == degree(b) && a < b);
+  }
 };
 
 // Breadth-first levels from `start` over the nodes not yet numbered; returns the nodes of the
@@ -53,9 +57,8 @@ int pseudoPeripheralNode(const Graph& g, int start, const std::vector<char>& num
   std::vector<int> last;
   int depth = levelStructure(g, start, numbered, level, last);
   for (int round = 0; round < 8; ++round) {
-    const int candidate = *std::min_element(last.begin(), last.end(), [&](int a, int b) {
-      return g.degree(a) < g.degree(b) || (g.degree(a) == g.degree(b) && a < b);
-    });
+    const int candidate =
+        *std::min_element(last.begin(), last.end(), [&](int a, int b) { return g.before(a, b); });
     std::vector<int> candidateLast;
     const int candidateDepth = levelStructure(g, candidate, numbered, level, candidateLast);
     if (candidateDepth <= depth)
@@ -111,9 +114,7 @@ std::vector<int> reverseCuthillMcKee(const VolumeMesh& mesh) {
       for (int k = g.offsets[i]; k < g.offsets[i + 1]; ++k)
         if (!numbered[g.adjacency[k]])
           neighbours.push_back(g.adjacency[k]);
-      std::sort(neighbours.begin(), neighbours.end(), [&](int a, int b) {
-        return g.degree(a) < g.degree(b) || (g.degree(a) == g.degree(b) && a < b);
-      });
+      std::sort(neighbours.begin(), neighbours.end(), [&](int a, int b) { return g.before(a, b); });
       for (int j : neighbours) {
         numbered[j] = 1;
         order.push_back(j);

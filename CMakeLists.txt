@@ -70,6 +70,7 @@ if(TETHER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(tools/flutter) # its checks live beside the package
 endif()
 if(TETHER_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

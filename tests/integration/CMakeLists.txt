@@ -61,27 +61,6 @@ add_test(NAME tutorial.agard_smoke
                  --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/agard-smoke)
 set_tests_properties(tutorial.agard_smoke PROPERTIES TIMEOUT 300 LABELS "integration")
 
-# The flutter tool's damping estimators on signals of known damping.
-add_test(NAME tools.flutter_damping_estimators
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/flutter/test_damping.py)
-set_tests_properties(tools.flutter_damping_estimators PROPERTIES TIMEOUT 60 LABELS "unit")
-
-# Its automated search, on responses of known damping (the runner is the test script itself).
-add_test(NAME tools.flutter_search
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/flutter/test_search.py)
-set_tests_properties(tools.flutter_search PROPERTIES TIMEOUT 300 LABELS "unit")
-
-# Its linear typical-section flutter solver (Theodorsen's loads), against the textbook case.
-add_test(NAME tools.flutter_theodorsen
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/flutter/test_theodorsen.py)
-set_tests_properties(tools.flutter_theodorsen PROPERTIES TIMEOUT 60 LABELS "unit")
-
-# Its compressible linear solver (Possio's kernel, k method): Theodorsen's limit, Prandtl-Glauert's
-# steady lift, the kernel's upstream integral, the k method against the p method.
-add_test(NAME tools.flutter_possio
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/flutter/test_possio.py)
-set_tests_properties(tools.flutter_possio PROPERTIES TIMEOUT 120 LABELS "unit")
-
 # The vortex lattice that checks the AGARD flow meshes' steady lift, against the DATCOM formula.
 add_test(NAME tutorial.agard_vortex_lattice
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/test_vortex_lattice.py)

@@ -7,7 +7,7 @@ import tempfile
 
 import numpy as np
 
-from damping import damping, read_history
+from tether_flutter.damping import damping, log_decrement, read_history
 
 
 def signal(zeta, frequency, dt=1e-3, periods=8, second=None):
@@ -31,6 +31,17 @@ def main():
             failures.append(f"pencil wrong for zeta {zeta}: {r['zeta']}, {r['frequency']}")
         if abs(r["log_decrement_zeta"] - zeta) > 2e-3:
             failures.append(f"log decrement wrong for zeta {zeta}: {r['log_decrement_zeta']}")
+    # A record that starts part-way down a cycle (the fit window after a pulse): its first sample
+    # is no peak. Before 2026-12-18 it was taken as one: zeta 0 read as -0.0052 here.
+    t = np.arange(0, 0.25, 0.002)
+    for zeta in (-0.01, 0.0, 0.02):
+        w = 2 * math.pi * 20.0
+        x = np.exp(-zeta * w * t) * np.cos(w * math.sqrt(1 - zeta ** 2) * t + 0.5)
+        plain = log_decrement(t, x)[0]
+        refined = log_decrement(t, x, centre=False, interpolate=True)[0]
+        print(f"zeta {zeta:+.4f}, record starting mid-cycle: log-dec {plain:+.6f}, interpolated peaks {refined:+.7f}")
+        if abs(plain - zeta) > 2e-4 or abs(refined - zeta) > 1e-6:
+            failures.append(f"log decrement of a record starting mid-cycle: {plain}, {refined} for {zeta}")
     # Two modes: the pencil still finds the dominant one.
     t, x = signal(0.01, 10.0, second=(0.05, 60.0, 0.3))
     r = damping(t, x)

@@ -6,8 +6,8 @@ import sys
 import numpy as np
 from scipy import integrate, special
 
-import possio
-import theodorsen
+from tether_flutter import possio
+from tether_flutter import theodorsen
 
 ISOGAI = dict(mass_ratio=60, a=-2, x_alpha=1.8, r_alpha2=3.48, frequency_ratio=1)
 

@@ -76,8 +76,7 @@ def main():
     # The refinement pair around an estimate next to the bracket's end keeps its width (it once
     # collapsed to 0.8214, 0.8213 for the bracket 0.75-0.825 and the estimate 0.8213).
     with tempfile.TemporaryDirectory() as root:
-        sys.path.insert(0, HERE)
-        from search import Search
+        from tether_flutter.search import Search
         s = Search(argparse.Namespace(workdir=root, tolerance=0.005, jobs=2))
         for lo, hi, estimate in ((0.75, 0.825, 0.8213), (0.75, 0.825, 0.7501), (0.60, 0.62, 0.61)):
             pair = s.straddling(lo, hi, estimate)

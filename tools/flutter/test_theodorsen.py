@@ -5,7 +5,7 @@ import sys
 
 import numpy as np
 
-from theodorsen import eigenvalues, flutter_point
+from tether_flutter.theodorsen import eigenvalues, flutter_point
 
 
 def main():

@@ -29,8 +29,7 @@ LINEAR_MACH = (0.6, 0.65, 0.7, 0.75, 0.8)
 
 def linear_boundary():
     """Possio's flat-plate flutter points (tools/flutter/possio.py), 100 panels: ~0.1 % in V*."""
-    sys.path.insert(0, os.path.dirname(FLUTTER))
-    import possio
+    from tether_flutter import possio
 
     return [(m, possio.flutter_point(m, panels=100, samples=80, k_max=0.5, k_min=0.05, **SECTION)["vstar"])
             for m in LINEAR_MACH]

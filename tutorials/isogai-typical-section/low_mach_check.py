@@ -15,12 +15,10 @@ take it to tens of degrees. Short records: 3 forced cycles at +-0.25 deg, 3 free
     low_mach_check.py --build BUILD_DIR --workdir DIR
 """
 import os
-import sys
 
 import sign_check
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools", "flutter"))
-from theodorsen import flutter_point  # noqa: E402
+from tether_flutter.theodorsen import flutter_point  # noqa: E402
 
 from isogai_case import SECTION  # noqa: E402  (Isogai case A)
 

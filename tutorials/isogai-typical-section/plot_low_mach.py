@@ -14,8 +14,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "flutter"))
-import theodorsen  # noqa: E402
+from tether_flutter import theodorsen  # noqa: E402
 
 from isogai_case import SECTION  # noqa: E402  (Isogai case A)
 

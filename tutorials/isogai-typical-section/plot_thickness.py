@@ -13,8 +13,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "flutter"))
-import possio  # noqa: E402
+from tether_flutter import possio  # noqa: E402
 
 from isogai_case import SECTION  # noqa: E402  (Isogai case A)
 THESIS = [(0.70, 0.106, 1.23), (0.825, 0.106, 0.682)]  # the thesis' points, on its 10.6 % thick Ames model

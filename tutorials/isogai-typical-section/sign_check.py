@@ -13,8 +13,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "flutter"))
-from damping import damping, read_history  # noqa: E402
+from tether_flutter.damping import damping, read_history  # noqa: E402
 
 RELEASE = 3 * 0.0628318530718 + 1e-3  # three forced plunge periods (2 pi / 100 rad/s each)
 

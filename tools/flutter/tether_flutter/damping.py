@@ -15,18 +15,29 @@ import math
 import numpy as np
 
 
-def log_decrement(t, x):
+def log_decrement(t, x, centre=True, interpolate=False):
     """(zeta mean, zeta spread, frequency Hz, peak count) from one positive peak per cycle.
 
     A cycle runs between two upward zero crossings of the mean-free signal, counted with a
     hysteresis of 10 % of the largest amplitude, so that the ripple of a faster, weaker mode
     neither adds crossings nor peaks (it would bias the decrement towards its own damping).
+    centre=False keeps the signal's mean (a growing or decaying oscillation about zero has a
+    mean that is not its centre); interpolate=True takes each peak's height from the parabola
+    through the sample and its neighbours (with 25 samples a cycle the sampled peaks alone are
+    up to 0.8 % low, at random, which is 1e-3 in zeta per pair).
     """
-    x = np.asarray(x) - np.mean(x)
+    x = np.asarray(x, dtype=float)
+    x = x - np.mean(x) if centre else x
     band = 0.1 * np.max(np.abs(x))
-    peaks, state, best = [], 0, None
+    # The first peak counts only after a negative excursion: a record that starts above the band
+    # starts part-way down a cycle, and its first sample is no peak (it biased zeta by -0.005
+    # at 20 Hz over five cycles).
+    peaks, state, best = [], 0 if x[0] <= band else -2, None
     for k, v in enumerate(x):
-        if state <= 0 and v > band:
+        if state == -2:
+            if v < -band:
+                state = -1
+        elif state <= 0 and v > band:
             state, best = 1, k
         elif state == 1:
             if v > x[best]:
@@ -37,7 +48,16 @@ def log_decrement(t, x):
     if len(peaks) < 3:
         return math.nan, math.nan, math.nan, len(peaks)
     amplitudes = np.array([x[k] for k in peaks])
-    times = np.array([t[k] for k in peaks])
+    times = np.array([t[k] for k in peaks], dtype=float)
+    if interpolate:
+        for i, k in enumerate(peaks):
+            if 0 < k < len(x) - 1:
+                a, b, c = x[k - 1], x[k], x[k + 1]
+                curvature = a - 2 * b + c
+                if curvature < 0:
+                    shift = 0.5 * (a - c) / curvature
+                    amplitudes[i] = b - 0.25 * (a - c) * shift
+                    times[i] = t[k] + shift * (t[k + 1] - t[k])
     zetas = []
     for a, b in zip(amplitudes[:-1], amplitudes[1:]):
         delta = math.log(a / b)

@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from damping import damping, read_history
+from .damping import damping, read_history
 
 # Scan runs straddle a predicted crossing by this fraction of it on either side.
 SPREAD = 0.03

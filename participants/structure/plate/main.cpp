@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <Eigen/SparseCholesky>
@@ -17,6 +18,7 @@
 #include "bulkdata/BulkDataReader.hpp"
 #include "modal/ModeTableCsv.hpp"
 #include "plate/ModalAnalysis.hpp"
+#include "plate/ModalMonitor.hpp"
 #include "plate/PlateBulkData.hpp"
 #include "plate/PlateInterface.hpp"
 #include "plate/ShellVtuWriter.hpp"
@@ -45,6 +47,7 @@ const std::map<std::string, std::string>& plateKeys() {
       {"load.shape", "constant"}, // over load.duration: constant or half-sine
       {"monitor.grid", "0"},
       {"monitor.w_grids", "-"}, // more GRIDs whose w (z displacement) goes to history.csv
+      {"monitor.modes", "0"},   // transient: the response in this many wind-off modes, modal-history.csv
       {"coupling.config", "none"},
       {"coupling.participant", "Structure"},
       {"coupling.mesh", "Structure-Mesh"},
@@ -253,7 +256,13 @@ void runTransient(const participant::InputFile& in, const Plate& plate,
     history << ",w_" << id;
   history << '\n';
   history.precision(12);
+  std::unique_ptr<ModalMonitor> modalMonitor;
+  if (const int count = in.integer("monitor.modes"); count > 0)
+    modalMonitor = std::make_unique<ModalMonitor>(plate.system, computeModes(plate.system, count),
+                                                  (output / "modal-history.csv").string());
   auto record = [&](double t, const TimeIntegrator& state, const Vector&) {
+    if (modalMonitor)
+      modalMonitor->record(t, modal ? Vector(basis * state.displacement()) : state.displacement());
     if (monitor < 0 && extra.empty())
       return;
     const Vector full = toFull(state.displacement());

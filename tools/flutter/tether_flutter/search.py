@@ -1,14 +1,24 @@
-"""Automated flutter search over a speed index.
+"""Automated flutter search over a speed index, without knowing the answer.
 
-A run is any command (a template with {vstar} and {dir}) that leaves a response history in
-{dir}. From a damped start the speed index grows by a factor until the damping of the dominant
-mode turns negative (once two damped runs show the damping falling, the next runs straddle the
-crossing their line predicts, if the factor steps would reach it); the bracket is then narrowed
-by the Illinois variant of regula falsi — with two jobs, a pair of runs straddling the secant
-estimate within the tolerance, or the estimate and the bisection point after a pair that
-missed — until it is below the relative tolerance. Every run keeps its folder and its result in
-results.json, so an interrupted search resumes where it stopped. The lowest crossing found scanning up is reported; other sign changes
-seen on the way are listed too.
+A run is any command (a template with {vstar}, {dir} and optionally {duration}) that leaves a
+response history in {dir}. The search
+  * starts where the caller says, or from a cheap estimate (--estimate: the flutter V* of a
+    cheaper model, e.g. the same chain on a coarse mesh) with a pair straddling it, or from the
+    low end of the envelope (--envelope, default 0.1-10);
+  * scans coarsely (--factor steps, `jobs` runs at a time; once two damped runs show the least
+    damped mode's damping falling, the next runs straddle the crossing their line predicts),
+    down while the lowest run is divergent, up until one is;
+  * probes humps: where the least damped mode's damping has a local minimum between scan points
+    (it falls, recovers, falls again) whose parabola dips below zero, a run at the minimum checks
+    for a lower crossing;
+  * refines the lowest damped-to-divergent pair by regula falsi (Illinois) to --tolerance;
+  * gives each run a record of at least --cycles cycles of the mode it measures after --after
+    ({duration} from the nearest run's frequency, --frequency for the first), running it again
+    longer if the measured mode turned out slower.
+Runs are cached by a fingerprint of everything that changes them (fingerprint.py), each in its
+folder V<vstar>-<hash>/ with its log; an interrupted search resumes; every crossing seen is
+reported, the flutter point with the band its runs' damping bands give, and the mode that goes
+unstable, followed by shape (tracking.py).
 """
 import concurrent.futures
 import json
@@ -20,12 +30,15 @@ import time
 
 import numpy as np
 
-from .damping import damping, read_history
+from . import fingerprint, tracking
+from .analysis import analyse
 
 # Scan runs straddle a predicted crossing by this fraction of it on either side.
 SPREAD = 0.03
 # A failed run whose history grew over at least this many peaks counts as divergent.
 RUNAWAY_PEAKS = 4
+# Hump probes per search at most.
+PROBES = 4
 
 
 class Search:
@@ -34,93 +47,140 @@ class Search:
         self.workdir = args.workdir
         os.makedirs(self.workdir, exist_ok=True)
         self.results_path = os.path.join(self.workdir, "results.json")
-        self.results = {}
+        self.results = {}  # fingerprint -> result
         if os.path.exists(self.results_path):
             with open(self.results_path) as f:
-                self.results = json.load(f)
-        # Finished runs are analysed again with this search's settings (column, --after, pencil
-        # order), so that a resumed search never mixes two analyses; runs that never finished
-        # are dropped and run again.
-        for key, stored in list(self.results.items()):
-            folder = stored.get("folder", os.path.join(self.workdir, f"V{key}"))
-            if not os.path.exists(os.path.join(folder, "done")):
-                del self.results[key]
-                continue
-            stored.update(self.analyse(os.path.join(folder, self.args.history)))
-        self.save()  # the file always holds this analysis, even if no run is left to do
+                stored = json.load(f)
+            # Only runs this configuration would make again count (their fingerprint is what it
+            # would be now: another option, input or program makes other runs, and the old ones
+            # stay on disk unused). Finished runs are analysed again with this search's settings,
+            # so a resumed search never mixes two analyses; unfinished ones are run again.
+            for key, r in stored.items():
+                if key != fingerprint.of_runner(args.fingerprint, args.runner, self.values(r["vstar"], r.get("duration"))):
+                    continue
+                if "folder" in r and os.path.exists(os.path.join(r["folder"], "done")):
+                    try:
+                        r.update(self.analyse(r["folder"]))
+                    except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
+                        if not r.get("runaway"):
+                            continue
+                    self.results[key] = r
+        self.started = time.time()
+        self.probes = 0
+        self.save()
 
+    # --- runs -------------------------------------------------------------------------------
     def save(self):
         with open(self.results_path, "w") as f:
             json.dump(self.results, f, indent=1)
 
-    def key(self, vstar):
-        return f"{vstar:.6f}"
+    def uses_duration(self):
+        return "{duration}" in self.args.runner
 
-    def run_one(self, vstar):
-        key = self.key(vstar)
-        if key in self.results and not math.isnan(self.results[key]["zeta"]):
-            return self.results[key]
-        folder = os.path.join(self.workdir, f"V{key}")
-        history = os.path.join(folder, self.args.history)
-        result = None
+    def duration_for(self, vstar):
+        """--after plus --cycles of the mode measured nearest in V*, rounded up to 0.01 s."""
+        if not self.uses_duration():
+            return None
+        done = [r for r in self.results.values() if r.get("frequency", 0) > 0]
+        frequency = (min(done, key=lambda r: abs(r["vstar"] - vstar))["frequency"] if done
+                     else self.args.frequency)
+        seconds = self.args.after + self.args.cycles * 1.05 / frequency
+        return min(self.args.max_duration, math.ceil(seconds * 100 - 1e-9) / 100)
+
+    def values(self, vstar, duration, folder="{dir}"):
+        return {"vstar": f"{vstar:.6f}", "duration": "" if duration is None else f"{duration:g}",
+                "dir": folder if folder == "{dir}" else shlex.quote(folder)}
+
+    def run_one(self, vstar, duration=None):
+        duration = duration if duration is not None else self.duration_for(vstar)
+        key = fingerprint.of_runner(self.args.fingerprint, self.args.runner, self.values(vstar, duration))
+        if key in self.results:
+            return key, self.results[key]
+        folder = os.path.join(self.workdir, f"V{vstar:.6f}-{key[:10]}")
         started = time.time()
+        result = None
         if not os.path.exists(os.path.join(folder, "done")):
-            command = self.args.runner.format(vstar=vstar, dir=folder)
+            command = self.args.runner.format(**self.values(vstar, duration, folder))
             os.makedirs(folder, exist_ok=True)
             with open(os.path.join(folder, "runner.log"), "w") as log:
+                log.write(f"# {command}\n")
+                log.flush()
                 code = subprocess.call(shlex.split(command), stdout=log, stderr=subprocess.STDOUT)
             if code != 0:
-                result = self.runaway(vstar, folder, history, code)
+                result = self.runaway(vstar, folder, code)
             open(os.path.join(folder, "done"), "w").close()
         if result is None:
-            result = self.analyse(history)
-        result.update({"vstar": vstar, "folder": folder, "seconds": time.time() - started})
-        return result
+            result = self.analyse(folder)
+        result.update({"vstar": vstar, "duration": duration, "folder": folder,
+                       "seconds": time.time() - started})
+        return key, result
 
-    def analyse(self, history):
-        t, x = read_history(history, self.args.column, self.args.after, self.args.time_column)
-        return damping(t, x, getattr(self.args, "pencil_modes", 4))
+    def analyse(self, folder):
+        return analyse(os.path.join(folder, self.args.history), self.args)
 
-    def runaway(self, vstar, folder, history, code):
-        """The analysis of a run that failed, accepted as divergent only if its history already grew
-        clearly: both estimators negative over at least RUNAWAY_PEAKS peaks. A response running away
-        to large motion may end the flow solver (a cell inverts, a pressure turns negative); that says
-        the section flutters there, and stopping the whole search for it would lose the bracket. Any
-        other failure (no history, too short, or a damped one) still stops the search."""
+    def runaway(self, vstar, folder, code):
+        """A failed run counts as divergent only if its history already grew clearly (both
+        estimators negative over RUNAWAY_PEAKS peaks): a response running away to large motion may
+        end the flow solver, which says the wing flutters there. Any other failure stops the search."""
         reason = f"V* {vstar}: the run failed (exit {code}); see {folder}/runner.log"
         try:
-            result = self.analyse(history)
+            result = self.analyse(folder)
         except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
             raise RuntimeError(reason + " (and it left no history to read)") from None
-        grew = result["zeta"] < 0 and result["log_decrement_zeta"] < 0 and result["peaks"] >= RUNAWAY_PEAKS
+        second = result.get("log_decrement_zeta")
+        grew = result["zeta"] < 0 and (second is None or second < 0) and result["peaks"] >= RUNAWAY_PEAKS
         if not grew:
             raise RuntimeError(f"{reason} (its history, {result['peaks']} peaks, zeta {result['zeta']:+.5f}, "
                                "does not show a runaway)")
         print(f"  V* {vstar:.4f}: the run failed (exit {code}) after its response had grown "
               f"(zeta {result['zeta']:+.5f} over {result['peaks']} peaks): counted as divergent", flush=True)
+        result["runaway"] = True
         return result
 
-    def evaluate(self, values):
-        todo = [v for v in values if self.key(v) not in self.results]
-        if todo:  # progress: a round of coupled runs takes minutes
-            print(f"  running V* {', '.join(f'{v:.4f}' for v in todo)} "
-                  f"({min(len(todo), self.args.jobs)} at a time) ...", flush=True)
-        with concurrent.futures.ThreadPoolExecutor(max_workers=self.args.jobs) as pool:
-            done = list(pool.map(self.run_one, values))
-        for r in done:
-            self.results[self.key(r["vstar"])] = r
-            print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} (log-dec {r['log_decrement_zeta']:+.5f}), "
-                  f"f {r['frequency']:.2f} Hz, {r['seconds']:.0f} s", flush=True)
-        self.save()
-        return done
+    def long_enough(self, key, r):
+        """The same V* again with a longer record if the measured mode had too few cycles."""
+        if not self.uses_duration() or r.get("runaway") or r["cycles"] >= self.args.cycles - 0.05:
+            return key, r
+        longer = math.ceil((self.args.after + self.args.cycles * 1.05 / r["frequency"]) * 100) / 100
+        if longer <= r["duration"] or longer > self.args.max_duration:
+            return key, r
+        print(f"  V* {r['vstar']:.4f}: {r['cycles']:.1f} cycles of the {r['frequency']:.1f} Hz mode in "
+              f"its record; again with {longer:g} s", flush=True)
+        return self.run_one(r["vstar"], longer)
 
-    def crossings(self):
-        points = sorted(self.results.values(), key=lambda r: r["vstar"])
-        return [(a["vstar"], b["vstar"]) for a, b in zip(points, points[1:]) if a["zeta"] > 0 >= b["zeta"]]
+    def evaluate(self, values):
+        """Runs these speed indices (`jobs` at a time) and returns their results."""
+        values = [float(f"{v:.6f}") for v in values]
+        known = {r["vstar"] for r in self.results.values()}
+        todo = [v for v in values if v not in known]
+        if todo:
+            elapsed = time.time() - self.started
+            print(f"  running V* {', '.join(f'{v:.4f}' for v in todo)} ({min(len(todo), self.args.jobs)} at a "
+                  f"time; {len(self.results)} runs so far, {elapsed / 60:.1f} min)", flush=True)
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.args.jobs) as pool:
+            done = list(pool.map(lambda v: self.long_enough(*self.run_one(v)), values))
+        for key, r in done:
+            self.results[key] = r
+            flag = "  (estimators disagree)" if r.get("estimators_disagree") else ""
+            band = r.get("zeta_band", [r["zeta"]] * 2)
+            print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} [{band[0]:+.5f}, {band[1]:+.5f}] of mode "
+                  f"{r.get('mode', '?')}, f {r['frequency']:.2f} Hz, {r['cycles']:.1f} cycles, "
+                  f"{r['seconds']:.0f} s{flag}", flush=True)
+        self.save()
+        return [r for _, r in done]
+
+    # --- strategy ---------------------------------------------------------------------------
+    def points(self):
+        """One result per V* (the longest record where a run was repeated longer), by V*."""
+        best = {}
+        for r in self.results.values():
+            if r["vstar"] not in best or (r.get("duration") or 0) > (best[r["vstar"]].get("duration") or 0):
+                best[r["vstar"]] = r
+        return [best[v] for v in sorted(best)]
 
     def existing_bracket(self):
         """The lowest damped-to-divergent pair among the results so far, or None."""
-        points = sorted(self.results.values(), key=lambda r: r["vstar"])
+        points = self.points()
         for a, b in zip(points, points[1:]):
             if a["zeta"] > 0 >= b["zeta"]:
                 return a, b
@@ -128,12 +188,13 @@ class Search:
 
     def spaced(self, low, high):
         """`jobs` speed indices evenly from low to high."""
+        if self.args.jobs == 1:
+            return [0.5 * (low + high)]
         return [low + (high - low) * k / (self.args.jobs - 1) for k in range(self.args.jobs)]
 
     def predicted_crossing(self):
-        """Where the line through the two highest damped runs reaches zero damping (None if the
-        damping does not fall there)."""
-        damped = sorted((r for r in self.results.values() if r["zeta"] > 0), key=lambda r: r["vstar"])
+        """Where the line through the two highest damped runs reaches zero (None if it does not fall)."""
+        damped = [r for r in self.points() if r["zeta"] > 0]
         if len(damped) < 2:
             return None
         a, b = damped[-2], damped[-1]
@@ -142,9 +203,8 @@ class Search:
         return b["vstar"] + (b["vstar"] - a["vstar"]) * b["zeta"] / (a["zeta"] - b["zeta"])
 
     def next_scan(self):
-        """The next runs of the upward scan: the next factor steps — or, where the damping's trend
-        predicts the crossing within their reach, runs straddling the prediction. Either way the
-        scan never goes past the plain scan's reach, so it skips no more of the V* axis."""
+        """The next runs up: factor steps, or runs straddling the trend's predicted crossing where
+        the steps would reach it — never past the plain steps' reach."""
         top = max(r["vstar"] for r in self.results.values())
         reach = top * self.args.factor ** self.args.jobs
         plain = [top * self.args.factor ** (k + 1) for k in range(self.args.jobs)]
@@ -157,31 +217,72 @@ class Search:
         high = min(predicted * (1 + SPREAD), reach)
         return self.spaced(low, high)
 
+    def first_batch(self):
+        if self.args.start:
+            return [self.args.start * self.args.factor ** k for k in range(self.args.jobs)]
+        if self.args.estimate:
+            e = self.args.estimate
+            return self.spaced(e * (1 - SPREAD), e * (1 + SPREAD)) if self.args.jobs > 1 else [e]
+        low = self.args.envelope[0]
+        return [low * self.args.factor ** k for k in range(self.args.jobs)]
+
+    def hump_probe(self, below):
+        """A V* where the least damped mode's damping, falling and recovering between scan points
+        below `below`, may dip under zero, or None. A dip is probed at the minimum of the parabola
+        through the three neighbours when that parabola goes below zero, or when the middle point
+        holds less than half its neighbours' damping: three coarse points see a narrow dip only as
+        a shallow one (PROBES at most, never twice at the same place)."""
+        if self.probes >= PROBES:
+            return None
+        points = [r for r in self.points() if r["vstar"] < below]
+        for a, b, c in zip(points, points[1:], points[2:]):
+            if not (b["zeta"] < a["zeta"] and b["zeta"] < c["zeta"]):
+                continue
+            x = np.array([a["vstar"], b["vstar"], c["vstar"]])
+            y = np.array([a["zeta"], b["zeta"], c["zeta"]])
+            curvature, slope, offset = np.polyfit(x, y, 2)
+            if curvature <= 0:
+                continue
+            vmin = -slope / (2 * curvature)
+            dips = offset - slope ** 2 / (4 * curvature) < 0 or b["zeta"] < 0.5 * min(a["zeta"], c["zeta"])
+            if dips and a["vstar"] < vmin < c["vstar"] and \
+                    all(abs(r["vstar"] / vmin - 1) > self.args.tolerance for r in points):
+                self.probes += 1
+                return vmin
+        return None
+
     def bracket(self):
         found = self.existing_bracket()  # a resumed search starts from what it already knows
-        if found:
-            return found
-        v = self.args.start
-        batch = [v * self.args.factor ** k for k in range(self.args.jobs)]
+        batch = None if found else self.first_batch()
+        high = self.args.envelope[1]
         while True:
-            self.evaluate(batch)
+            if batch:
+                self.evaluate(batch)
             found = self.existing_bracket()
             if found:
-                return found
-            below = [r for r in self.results.values() if r["zeta"] > 0]
-            if not below:
+                probe = self.hump_probe(found[0]["vstar"])
+                if probe is None:
+                    return found
+                print(f"  the damping dips between scan points below V* {found[0]['vstar']:.4f}: "
+                      f"probing V* {probe:.4f}", flush=True)
+                batch = self.spaced(probe * (1 - SPREAD / 3), probe * (1 + SPREAD / 3))
+                continue
+            if not any(r["zeta"] > 0 for r in self.results.values()):
                 v = min(r["vstar"] for r in self.results.values()) / self.args.factor ** self.args.jobs
-                if v < 1e-3:
-                    raise RuntimeError("no damped response found scanning down")
+                if v < self.args.envelope[0] / self.args.factor ** 4:
+                    raise RuntimeError(f"no damped response found down to V* {v:.4g}")
                 batch = [v * self.args.factor ** k for k in range(self.args.jobs)]
                 continue
-            batch = self.next_scan()
-            if batch[0] > self.args.start * 10:
-                raise RuntimeError("no flutter found up to ten times the start value")
+            probe = self.hump_probe(math.inf)
+            if probe:
+                print(f"  the damping dips between scan points: probing V* {probe:.4f}", flush=True)
+            batch = (self.spaced(probe * (1 - SPREAD / 3), probe * (1 + SPREAD / 3)) if probe
+                     else self.next_scan())
+            if batch[0] > high:
+                raise RuntimeError(f"no flutter found up to V* {high:g} (--envelope)")
 
     def straddling(self, lo, hi, estimate):
-        """`jobs` speed indices spanning 0.9 tolerances around the estimate, shifted to stay
-        inside the bracket (lo, hi) when the estimate lies near one of its ends."""
+        """`jobs` speed indices spanning 0.9 tolerances around the estimate, inside (lo, hi)."""
         half = 0.45 * self.args.tolerance * estimate
         margin = 0.1 * half
         low = estimate - half
@@ -193,13 +294,11 @@ class Search:
 
     def refine(self, lo, hi):
         """Illinois regula falsi. With two or more jobs a round's runs straddle the secant
-        estimate within the tolerance, so a good estimate ends the search in one round; a round
-        whose runs all fall on one side of the crossing is followed by a secant + bisection
-        round, which always halves the bracket."""
+        estimate within the tolerance; a round whose runs all fall on one side is followed by a
+        secant + bisection round, which always halves the bracket."""
         side, straddle = 0, self.args.jobs > 1
         while (hi["vstar"] - lo["vstar"]) / hi["vstar"] > self.args.tolerance:
             zlo, zhi = lo["zeta"], hi["zeta"]
-            # Illinois: halve the weight of an end that stayed twice in a row.
             if side == -1:
                 zlo /= 2
             if side == 1:
@@ -211,25 +310,50 @@ class Search:
                 candidates = [secant] + ([0.5 * (lo["vstar"] + hi["vstar"])] if self.args.jobs > 1 else [])
             results = sorted(self.evaluate(candidates), key=lambda r: r["vstar"])
             signs = {r["zeta"] > 0 for r in results if lo["vstar"] < r["vstar"] < hi["vstar"]}
-            for r in results:
-                if lo["vstar"] < r["vstar"] < hi["vstar"]:
-                    if r["zeta"] > 0:
-                        lo, side = r, (1 if side != 1 else side)
-                    else:
-                        hi, side = r, (-1 if side != -1 else side)
+            for r in results:  # the bracket narrows as it goes: test each run against the new ends
+                if not lo["vstar"] < r["vstar"] < hi["vstar"]:
+                    continue
+                if r["zeta"] > 0:
+                    lo, side = r, (1 if side != 1 else side)
+                else:
+                    hi, side = r, (-1 if side != -1 else side)
             straddle = self.args.jobs > 1 and len(signs) == 2
-        # Linear interpolation of the damping to zero inside the final bracket.
+        return lo, hi
+
+    # --- summary ----------------------------------------------------------------------------
+    def summary(self, lo, hi):
+        def zero(za, zb):
+            return lo["vstar"] + (hi["vstar"] - lo["vstar"]) * za / (za - zb) if za > 0 >= zb else None
+
         weight = lo["zeta"] / (lo["zeta"] - hi["zeta"])
         flutter = lo["vstar"] + (hi["vstar"] - lo["vstar"]) * weight
-        frequency = lo["frequency"] + (hi["frequency"] - lo["frequency"]) * weight  # at the flutter V*
-        return flutter, frequency, lo, hi
+        frequency = lo["frequency"] + (hi["frequency"] - lo["frequency"]) * weight
+        # The band: where the bands' lower and upper edges reach zero (an edge that does not
+        # change sign in the bracket leaves the band open at the bracket's end).
+        low_edge = zero(lo["zeta_band"][0], hi["zeta_band"][0])
+        high_edge = zero(lo["zeta_band"][1], hi["zeta_band"][1])
+        band = [low_edge if low_edge is not None else lo["vstar"],
+                high_edge if high_edge is not None else hi["vstar"]]
+        results = self.points()
+        branch = tracking.unstable_branch(results, lo["vstar"], hi["vstar"])
+        seen = [{"branch": b["name"], "bracket": [x, y], "vstar": v}
+                for b in tracking.branches(results) for x, y, v in tracking.crossings(b["points"])]
+        seen += [{"branch": "least damped", "bracket": [x, y], "vstar": v}
+                 for x, y, v in tracking.crossings([(r["vstar"], r) for r in results])]
+        disagree = [r["vstar"] for r in (lo, hi) if r.get("estimators_disagree")]
+        return {"flutter_vstar": flutter, "band": sorted(band), "bracket": [lo["vstar"], hi["vstar"]],
+                "frequency_hz": frequency, "flutter_mode": branch["name"] if branch else lo.get("mode"),
+                "crossings": sorted(seen, key=lambda c: c["vstar"]), "runs": len(self.results),
+                "estimators_disagree_at": disagree,
+                "fewest_cycles": min(r["cycles"] for r in (lo, hi)),
+                "minutes": (time.time() - self.started) / 60}
 
     def run(self):
-        lo, hi = self.bracket()
-        flutter, frequency, lo, hi = self.refine(lo, hi)
-        summary = {"flutter_vstar": flutter, "bracket": [lo["vstar"], hi["vstar"]],
-                   "frequency_hz": frequency, "crossings": self.crossings(),
-                   "runs": len(self.results)}
+        lo, hi = self.refine(*self.bracket())
+        summary = self.summary(lo, hi)
+        if summary["estimators_disagree_at"]:
+            print(f"  warning: the damping estimators disagree beyond their band at V* "
+                  f"{summary['estimators_disagree_at']}: the flutter V* is uncertain by more than its band", flush=True)
         with open(os.path.join(self.workdir, "flutter.json"), "w") as f:
             json.dump(summary, f, indent=1)
         return summary

@@ -19,7 +19,15 @@ ModalHistory::ModalHistory(const ModalSetup& setup, std::ostream& log)
   char where[128];
   std::snprintf(where, sizeof where, "# monitored point %d at (%.6g, %.6g, %.6g) m\n",
                 setup.monitorPoint, p.x(), p.y(), p.z());
-  csv_ << where << "time";
+  // The wind-off frequencies and generalized masses, as comments: a flutter tool weighs the
+  // modal coordinates with them (the energy of mode j is M_j omega_j^2 q_j^2 / 2).
+  csv_ << where << "# frequencies_hz:";
+  for (const Mode& mode : setup.modes.modes)
+    csv_ << ' ' << mode.frequency;
+  csv_ << "\n# generalized_masses:";
+  for (const Mode& mode : setup.modes.modes)
+    csv_ << ' ' << mode.generalizedMass;
+  csv_ << "\ntime";
   for (int n : setup.modeNumbers)
     csv_ << ",q" << n;
   csv_ << ",ux,uy,uz\n";

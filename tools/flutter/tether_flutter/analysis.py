@@ -1,0 +1,59 @@
+"""One run's damping, as the search uses it: every mode, the least damped one, its band.
+
+Two kinds of history: modal coordinates (columns q1..qN, with '# frequencies_hz:' and optionally
+'# generalized_masses:' comment lines, as structure-plate's modal-history.csv and
+structure-modal's history.csv have them) are analysed mode by mode (modal.py); a single column
+(a section's alpha, a tip's w) by the two single-signal estimators (damping.py)."""
+import math
+
+import numpy as np
+
+from .damping import damping, read_history
+from .modal import modal_damping, read_columns
+
+
+def comment_values(path, key):
+    """The numbers of a '# key: a b c' line before the header, or None."""
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                return None
+            if line[1:].strip().startswith(key + ":"):
+                return [float(x) for x in line.split(":", 1)[1].split()]
+    return None
+
+
+def modal_weights(path, channels):
+    """omega_j sqrt(M_j): with them |weight q| is the square root of each mode's energy (x2)."""
+    frequencies = comment_values(path, "frequencies_hz")
+    if not frequencies:
+        return None, None
+    masses = comment_values(path, "generalized_masses") or [1.0] * len(frequencies)
+    names = [c[1:] for c in channels]  # q3 -> 3: the mode numbers of the file
+    index = list(range(len(channels)))
+    weights = np.array([2 * math.pi * frequencies[i] * math.sqrt(masses[i]) for i in index])
+    return weights, [f"{n} ({frequencies[i]:.1f} Hz wind-off)" for n, i in zip(names, index)]
+
+
+def analyse(path, options):
+    """The run's result: zeta, zeta_band, frequency, mode, cycles, estimators_disagree, modes."""
+    if getattr(options, "modal", None):
+        t, q, channels = read_columns(path, [options.modal], options.after, options.time_column)
+        weights, labels = modal_weights(path, channels)
+        frequencies = comment_values(path, "frequencies_hz")
+        limit = options.max_frequency or (1.5 * max(frequencies) if frequencies else math.inf)
+        modes = modal_damping(t, q, weights, max_frequency=limit, labels=labels or channels)
+        if not modes:
+            raise ValueError(f"{path}: no vibration mode found in the record")
+        critical = modes[0]
+        return {"zeta": critical["zeta"], "zeta_band": critical["zeta_band"],
+                "frequency": critical["frequency"], "mode": critical["structural_mode"],
+                "cycles": critical["cycles"], "estimators_disagree": critical["estimators_disagree"],
+                "log_decrement_zeta": critical["log_decrement_zeta"], "modes": modes,
+                "peaks": int(critical["cycles"])}
+    t, x = read_history(path, options.column, options.after, options.time_column)
+    r = damping(t, x, getattr(options, "pencil_modes", 4))
+    band = sorted([r["zeta"], r["log_decrement_zeta"]]) if not math.isnan(r["log_decrement_zeta"]) else [r["zeta"]] * 2
+    r.update({"zeta_band": band, "mode": options.column, "cycles": r["frequency"] * (t[-1] - t[0]),
+              "estimators_disagree": False})
+    return r

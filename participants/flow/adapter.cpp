@@ -95,10 +95,12 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
   if (isRoot(*setup->dual))
     history.open(setup->outputDirectory + "/coupled-history.csv");
   history.precision(15); // the coupling tests compare runs to 1e-10
-  history << "window,time,CL,CD,CM,newton,gmres,iterations\n";
+  // Per window: the last sub-iteration's Newton and GMRES iterations, the sub-iterations, and over
+  // all of them the flow steps that ended unconverged and the warm starts Newton could not use.
+  history << "window,time,CL,CD,CM,newton,gmres,iterations,unconverged,fallbacks\n";
   std::vector<double> displacement(ids.size() * dim);
   CoupledFlowCheckpoint saved = flow.checkpoint();
-  int window = 0, iterations = 1;
+  int window = 0, iterations = 1, unconverged = 0, fallbacks = 0;
   while (participant.isCouplingOngoing()) {
     if (participant.requiresWritingCheckpoint()) {
       saved = flow.checkpoint();
@@ -108,6 +110,8 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
                                   : participant.getMaxTimeStepSize();
     participant.readData(mesh, displacementName, ids, dt, displacement);
     const StepReport r = flow.step(dt, unflatten(displacement, dim));
+    unconverged += r.converged ? 0 : 1;
+    fallbacks += r.fellBack ? 1 : 0;
     writeLoads();
     participant.advance(dt);
     if (participant.requiresReadingCheckpoint()) {
@@ -120,7 +124,8 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
     ++window;
     history << window << ',' << flow.time() << ',' << r.forces.lift << ',' << r.forces.drag << ','
             << r.forces.moment << ',' << r.newtonIterations << ',' << r.linearIterations << ','
-            << iterations << '\n';
+            << iterations << ',' << unconverged << ',' << fallbacks << '\n';
+    unconverged = fallbacks = 0;
     char line[200];
     std::snprintf(
         line, sizeof line,

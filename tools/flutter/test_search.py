@@ -12,6 +12,8 @@ a bounded number of runs. Cases:
   crossing    two modes whose frequencies cross at V* 0.5; the one made of structural mode 2
               goes unstable at 0.7, below the other's frequency there: named by shape, mode 2
               (no start given: from the envelope's low end, 0.1);
+  estimated   the crossing case started from a cheap model's estimate: a model flutters 4 % higher,
+              searched first by the tool itself;
   slow        the measured mode is slower than the --frequency guess: the record is run again
               longer until it holds --cycles cycles.
 """
@@ -158,6 +160,14 @@ def check_modal(root, failures):
           f"{result['frequency_hz']:.2f} Hz, mode {result['flutter_mode']}")
     if abs(result["flutter_vstar"] / 0.7 - 1) > 0.005 or not result["flutter_mode"].startswith("mode 2"):
         failures.append(f"crossing branches: {result['flutter_vstar']}, {result['flutter_mode']}")
+    # a cheap model flutters 4 % higher (its responses are the case's at V*/1.04): searched first
+    cheap = f"/usr/bin/python3 {os.path.abspath(__file__)} --respond crossing {{vstar}} {{dir}} --scale 1.04"
+    result, log = search(os.path.join(root, "estimated"), modal + ["--estimate-runner", cheap], "crossing")
+    main_runs = result["runs"]
+    print(f"from a cheap model's estimate: flutter V* {result['flutter_vstar']:.4f} (0.7), {main_runs} runs "
+          f"after the cheap model's search")
+    if abs(result["flutter_vstar"] / 0.7 - 1) > 0.005 or main_runs > 6 or "the cheap model flutters at V* 0.72" not in log:
+        failures.append(f"the estimate from a cheap model: {result['flutter_vstar']}, {main_runs} runs:\n{log}")
     work = os.path.join(root, "slow")
     result, log = search(work, modal + ["--start", "0.5", "--frequency", "20", "--cycles", "4"], "slow",
                          extra_runner="{duration}")
@@ -171,10 +181,12 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--respond", nargs="+", metavar="CASE VSTAR DIR [DURATION]")
     p.add_argument("--fail-above", type=float)
+    p.add_argument("--scale", type=float, default=1.0, help="respond at V* as the case does at V*/scale")
     args = p.parse_args()
     if args.respond:
         case, vstar, folder = args.respond[:3]
-        respond(case, float(vstar), folder, args.respond[3] if len(args.respond) > 3 else None, args.fail_above)
+        respond(case, float(vstar) / args.scale, folder, args.respond[3] if len(args.respond) > 3 else None,
+                args.fail_above)
         return
     failures = []
     with tempfile.TemporaryDirectory() as root:

@@ -1,18 +1,19 @@
 #!/usr/bin/python3
-"""One coupled response of the AGARD 445.6 weakened wing at M 0.499 (thesis ch. 5, §5.3).
+"""One coupled response of the AGARD 445.6 weakened wing at a Mach number of the experiment's.
 
 Writes the flow input, the structure's input, the coupling configuration and a `tether run` case
 into a folder, runs it, and leaves the structure's history there (structure-output/history.csv;
 plate: time, the six displacements of the tip mid-chord grid, w_229 and w_240 of the tip leading
-and trailing edge; --structure modal: time, the modal coordinates, ux uy uz of the tip trailing
+and trailing edge, and modal-history.csv: the response in the plate's first --monitor-modes
+wind-off modes; --structure modal: time, the modal coordinates, ux uy uz of the tip trailing
 edge).
 
-    agard_case.py --vstar 0.4459 --out runs/V0.4459 [options]
+    agard_case.py --mach 0.499 --vstar 0.4459 --out runs/V0.4459 [options]
+    agard_case.py --mach 0.960 --vstar 0.3 --out X --fingerprint   # a hash of what the run depends on
 
-At fixed Mach number and speed (U = 172.456 m/s, as in the experiment and the thesis) the speed
-index follows the density: mu ~ 1/rho, so V* = 0.4459 sqrt(rho / 0.4277 kg/m^3) (the
-experiment's references; participants/structure/data/agard-445.6/README.md). The static pressure
-scales with the density (same temperature): p = 36485.1 Pa x rho / 0.4277.
+Flow conditions (experiment.py): at fixed Mach number and speed (the experiment's test speed at
+that Mach number) the speed index follows the density through the mass ratio; the static pressure
+follows from the density and the speed of sound, p = rho a^2 / gamma.
 
 Procedure: the steady flow at alpha = 0, then the coupled response to a short "dead force" at the
 tip mid-chord (a half-sine of --impulse N peak over --impulse-duration s: a tip deflection of
@@ -24,14 +25,15 @@ mid-surface, the JST flux (its steady lift on the quick mesh is the closest to t
 lattice's; README).
 """
 import argparse
-import math
+import hashlib
 import os
 import subprocess
 import sys
 
+import experiment
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
-MACH, DENSITY_EXP, PRESSURE_EXP, VSTAR_EXP = 0.499, 0.4277, 36485.1, 0.4459
 DATA = os.path.join(ROOT, "participants", "structure", "data", "agard-445.6")
 # Spain et al.'s mahogany (its density gives the flutter model's mass, from the experiment's mass
 # ratio) with the shear modulus updated to Yates' FE frequencies (make-agard-plate --material spain
@@ -42,12 +44,12 @@ TIP_MID, TIP_LE, TIP_TE = 234, 229, 240  # GRID ids of the 12 x 20 plate's tip r
 
 
 def flow_input(args, density, pressure):
-    return f"""# AGARD 445.6, M {MACH}, V* {args.vstar} (written by agard_case.py)
+    return f"""# AGARD 445.6, M {args.mach}, V* {args.vstar} (written by agard_case.py)
 mesh.file = {os.path.abspath(args.mesh_file)}
 boundary.wing = wall
 boundary.symmetry = symmetry
 boundary.farfield = farfield
-flow.mach = {MACH}
+flow.mach = {args.mach}
 scheme.flux = {args.flux}
 reference.length = 0.27935
 reference.area = 0.3534
@@ -81,6 +83,7 @@ load.duration = {args.impulse_duration!r}
 load.shape = half-sine
 monitor.grid = {TIP_MID}
 monitor.w_grids = {TIP_LE} {TIP_TE}
+monitor.modes = {args.monitor_modes}
 coupling.config = precice-config.xml
 coupling.participant = Structure
 coupling.mesh = Structure-Mesh
@@ -157,7 +160,7 @@ def config(args, windows):
     exchanges += "".join(f'    <exchange data="{name}" mesh="Structure-Mesh" from="Fluid" to="Structure"/>\n'
                          for name in loads)
     return f"""<?xml version="1.0"?>
-<!-- AGARD 445.6: Euler flow + {args.structure}, M {MACH}, V* {args.vstar} (agard_case.py) -->
+<!-- AGARD 445.6: Euler flow + {args.structure}, M {args.mach}, V* {args.vstar} (agard_case.py) -->
 <precice-configuration>
   <log><sink filter="%Severity% > warning" enabled="true"/></log>
 {data}  <mesh name="Fluid-Mesh" dimensions="3"><use-data name="Displacement"/><use-data name="Force"/></mesh>
@@ -186,8 +189,15 @@ def config(args, windows):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--vstar", type=float, required=True, help="speed index (0.4459: the experiment's flutter point)")
-    p.add_argument("--out", required=True, help="folder of this run (created)")
+    p.add_argument("--mach", type=float, default=0.499,
+                   help="free-stream Mach number: one of the experiment's (experiment.py), or any with --speed")
+    p.add_argument("--speed", type=float, help="free-stream speed, m/s (default: the experiment's at --mach)")
+    p.add_argument("--vstar", type=float, required=True, help="speed index (V* = U / (b_s omega_alpha sqrt(mu)))")
+    p.add_argument("--out", help="folder of this run (created)")
+    p.add_argument("--fingerprint", action="store_true",
+                   help="print a hash of the inputs this run would write and the programs it would run; run nothing")
+    p.add_argument("--monitor-modes", type=int, default=4,
+                   help="plate: the response in this many wind-off modes (structure-output/modal-history.csv)")
     p.add_argument("--mesh", choices=["quick", "fine"], default="quick")
     p.add_argument("--structure", choices=["plate", "modal", "calculix"], default="plate",
                    help="the 12 x 20 FE plate (node-to-element with rotations), Yates' modes 1-4 (plate "
@@ -223,25 +233,17 @@ def main():
         p.error("--structure calculix needs --modes-file MODES.csv from calculix-modes "
                 "(agard_flutter.py --structure calculix writes one)")
 
-    density = DENSITY_EXP * (args.vstar / VSTAR_EXP) ** 2
-    pressure = PRESSURE_EXP * density / DENSITY_EXP
-    windows = int(round(args.duration / args.dt))
+    try:
+        flow = experiment.conditions(args.mach, args.vstar, args.speed)
+    except ValueError as error:
+        p.error(str(error))
+    files = inputs(args, flow)
+    if args.fingerprint:
+        print(fingerprint(args, files))
+        return
+    if not args.out:
+        p.error("--out FOLDER is needed (except with --fingerprint)")
     os.makedirs(args.out, exist_ok=True)
-    build = os.path.abspath(args.build)
-    files = {
-        "fluid.in": flow_input(args, density, pressure),
-        "structure.in": {"plate": plate_input, "modal": modal_input,
-                         "calculix": calculix_input}[args.structure](args),
-        "precice-config.xml": config(args, windows),
-        "run.case": f"""# AGARD 445.6, M {MACH}, V* {args.vstar} (rho {density:.5g} kg/m^3): build/coupling-lib/tools/tether run run.case
-timeout = {args.timeout:g}
-participant = Fluid
-command = {os.path.join(build, 'participants', 'flow', 'flow-solver')} fluid.in
-{f"ranks = {args.flow_ranks}" if args.flow_ranks > 1 else ""}
-participant = Structure
-command = {os.path.join(build, 'participants', 'structure', 'structure-' + ('plate' if args.structure == 'plate' else 'modal'))} structure.in
-""",
-    }
     for name, text in files.items():
         with open(os.path.join(args.out, name), "w") as f:
             f.write(text)
@@ -249,9 +251,55 @@ command = {os.path.join(build, 'participants', 'structure', 'structure-' + ('pla
     if args.flow_ranks > 1:  # mpirun as root (containers) and loopback only
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                    OMPI_MCA_oob_tcp_if_include="lo", OMPI_MCA_btl_tcp_if_include="lo")
-    result = subprocess.run([os.path.join(build, "coupling-lib", "tools", "tether"), "run", "run.case"],
-                            cwd=args.out, env=env)
+    result = subprocess.run([os.path.join(os.path.abspath(args.build), "coupling-lib", "tools", "tether"), "run",
+                             "run.case"], cwd=args.out, env=env)
     sys.exit(result.returncode)
+
+
+def programs(args):
+    build = os.path.abspath(args.build)
+    structure = "plate" if args.structure == "plate" else "modal"
+    return {"flow": os.path.join(build, "participants", "flow", "flow-solver"),
+            "structure": os.path.join(build, "participants", "structure", "structure-" + structure),
+            "tether": os.path.join(build, "coupling-lib", "tools", "tether")}
+
+
+def inputs(args, flow):
+    """The run's files: flow and structure inputs, coupling configuration, `tether run` case."""
+    windows = int(round(args.duration / args.dt))
+    run = programs(args)
+    note = " (speed of sound assumed 335 m/s)" if args.speed is None and experiment.speed(args.mach)[1] else ""
+    return {
+        "fluid.in": flow_input(args, flow["density"], flow["pressure"]),
+        "structure.in": {"plate": plate_input, "modal": modal_input,
+                         "calculix": calculix_input}[args.structure](args),
+        "precice-config.xml": config(args, windows),
+        "run.case": f"""# AGARD 445.6, M {args.mach}, V* {args.vstar}: rho {flow['density']:.5g} kg/m^3, p {flow['pressure']:.6g} Pa, U {flow['velocity']:.5g} m/s{note}
+# build/coupling-lib/tools/tether run run.case
+timeout = {args.timeout:g}
+participant = Fluid
+command = {run['flow']} fluid.in
+{f"ranks = {args.flow_ranks}" if args.flow_ranks > 1 else ""}
+participant = Structure
+command = {run['structure']} structure.in
+""",
+    }
+
+
+def fingerprint(args, files):
+    """A hash of everything the run depends on: its input texts, the files they name (mesh,
+    plate or mode table) and the programs with the coupling library they load."""
+    digest = hashlib.sha256()
+    for name in sorted(files):
+        digest.update(name.encode() + b"\0" + files[name].encode() + b"\0")
+    named = [args.mesh_file, args.plate_file if args.structure == "plate" else
+             (YATES if args.structure == "modal" else args.modes_file)]
+    library_dir = os.path.join(os.path.abspath(args.build), "coupling-lib")
+    libraries = sorted(os.path.join(library_dir, f) for f in os.listdir(library_dir) if f.startswith("libtether.so"))
+    for path in named + list(programs(args).values()) + libraries:
+        with open(path, "rb") as f:
+            digest.update(hashlib.sha256(f.read()).digest())
+    return digest.hexdigest()
 
 
 if __name__ == "__main__":

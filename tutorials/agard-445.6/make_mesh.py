@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 AIRFOIL = os.path.join(HERE, "..", "..", "participants", "flow", "data", "airfoils", "naca65a004.dat")
 ROOT_CHORD, TIP_CHORD, SEMISPAN, TIP_LE = 0.5587, 0.3682, 0.762, 0.8094
 # wall and far-field element sizes, m ("smoke": the pipeline test's, far too coarse for physics)
-SIZES = {"smoke": (0.04, 2.5), "quick": (0.010, 1.6), "fine": (0.005, 1.0)}
+SIZES = {"smoke": (0.04, 2.5), "coarse": (0.02, 2.0), "quick": (0.010, 1.6), "fine": (0.005, 1.0)}
 
 
 def half_thickness():

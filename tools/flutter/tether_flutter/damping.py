@@ -123,6 +123,7 @@ def read_history(path, column, after=0.0, time_column="t"):
             raise SystemExit(f"{path}: needs columns '{time_column}' and '{column}', has {header}")
         it, ix = header.index(time_column), header.index(column)
         rows = [line.split(",") for line in f if line.strip() and not line.startswith("#")]
+        rows = [r for r in rows if len(r) == len(header)]  # a row cut short (a stopped run) is left out
     t = np.array([float(r[it]) for r in rows])
     x = np.array([float(r[ix]) for r in rows])
     keep = t > after

@@ -162,7 +162,9 @@ def read_columns(path, columns, after=0.0, time_column="time"):
         if missing or not columns:
             raise ValueError(f"{path}: needs columns {[time_column] + list(columns)}, has {header}")
         index = [header.index(c) for c in columns]
+        # a row cut short (a run stopped while writing) is left out
         rows = [r.split(",") for r in f if r.strip() and not r.startswith("#")]
+        rows = [r for r in rows if len(r) == len(header)]
     data = np.array([[float(r[header.index(time_column)])] + [float(r[i]) for i in index] for r in rows])
     keep = data[:, 0] > after
     return data[keep, 0], data[keep, 1:], list(columns)

@@ -2,9 +2,10 @@
 
 A run is any command (a template with {vstar}, {dir} and optionally {duration}) that leaves a
 response history in {dir}. The search
-  * starts where the caller says, or from a cheap estimate (--estimate: the flutter V* of a
-    cheaper model, e.g. the same chain on a coarse mesh) with a pair straddling it, or from the
-    low end of the envelope (--envelope, default 0.1-10);
+  * starts where the caller says (--start), or from an estimate with a pair straddling it
+    (--estimate, or --estimate-runner: a cheaper model, e.g. the same chain on a coarse mesh,
+    which the search first searches itself from the envelope's low end), or from the low end of
+    the envelope (--envelope, default 0.1-10);
   * scans coarsely (--factor steps, `jobs` runs at a time; once two damped runs show the least
     damped mode's damping falling, the next runs straddle the crossing their line predicts),
     down while the lowest run is divergent, up until one is;
@@ -20,6 +21,7 @@ folder V<vstar>-<hash>/ with its log; an interrupted search resumes; every cross
 reported, the flutter point with the band its runs' damping bands give, and the mode that goes
 unstable, followed by shape (tracking.py).
 """
+import argparse
 import concurrent.futures
 import json
 import math
@@ -348,7 +350,24 @@ class Search:
                 "fewest_cycles": min(r["cycles"] for r in (lo, hi)),
                 "minutes": (time.time() - self.started) / 60}
 
+    def cheap_estimate(self):
+        """The flutter V* of the cheap model (--estimate-runner: e.g. the same chain on a coarse
+        mesh), searched from the envelope's low end to --estimate-tolerance, in WORKDIR/estimate."""
+        cheap = argparse.Namespace(**vars(self.args))
+        cheap.runner, cheap.fingerprint = self.args.estimate_runner, self.args.estimate_fingerprint
+        cheap.workdir = os.path.join(self.workdir, "estimate")
+        cheap.tolerance = max(self.args.tolerance, self.args.estimate_tolerance)
+        cheap.estimate_runner = cheap.start = cheap.estimate = None
+        print(f"  the cheap model first ({cheap.workdir}):", flush=True)
+        summary = Search(cheap).run()
+        print(f"  the cheap model flutters at V* {summary['flutter_vstar']:.4f} ({summary['runs']} runs, "
+              f"{summary['minutes']:.1f} min): the search starts there", flush=True)
+        return summary
+
     def run(self):
+        if getattr(self.args, "estimate_runner", None) and not (self.args.start or self.args.estimate):
+            self.args.estimate = self.cheap_estimate()["flutter_vstar"]
+            self.started = time.time()
         lo, hi = self.refine(*self.bracket())
         summary = self.summary(lo, hi)
         if summary["estimators_disagree_at"]:

@@ -84,6 +84,21 @@ Vec3 DualMesh::area(const std::vector<Vec3>& x, const Piece& piece) const {
   return 0.5 * cross(q - p, corner(x, piece.corners[2]) - p);
 }
 
+std::vector<Vec3> DualMesh::recipePoints(const std::vector<Vec3>& x) const {
+  std::vector<Vec3> points(recipeOffsets_.size() - 1);
+  for (std::size_t r = 0; r < points.size(); ++r)
+    points[r] = corner(x, static_cast<int>(r));
+  return points;
+}
+
+Vec3 DualMesh::pieceArea(const std::vector<Vec3>& points, const Piece& piece) const {
+  const Vec3& p = points[piece.corners[0]];
+  const Vec3& q = points[piece.corners[1]];
+  if (dimension_ == 2)
+    return {q[1] - p[1], p[0] - q[0], 0.0};
+  return 0.5 * cross(q - p, points[piece.corners[2]] - p);
+}
+
 void DualMesh::buildTopology(const VolumeMesh& mesh) {
   std::unordered_map<std::uint64_t, int> edgeIndex;
   for (int c = 0; c < mesh.cellCount(); ++c) {
@@ -237,11 +252,12 @@ void DualMesh::update(const std::vector<Vec3>& nodes) {
   volumes_.assign(nodes.size(), 0.0);
   // Volumes by the divergence theorem over the flat pieces, V_i = 1/d sum (x_piece - x_i).A,
   // taken relative to the node itself for round-off.
+  const std::vector<Vec3> points = recipePoints(nodes);
   for (const Piece& p : pieces_) {
-    const Vec3 a = area(nodes, p);
-    Vec3 centroid = corner(nodes, p.corners[0]) + corner(nodes, p.corners[1]);
+    const Vec3 a = pieceArea(points, p);
+    Vec3 centroid = points[p.corners[0]] + points[p.corners[1]];
     if (dimension_ == 3)
-      centroid = centroid + corner(nodes, p.corners[2]);
+      centroid = centroid + points[p.corners[2]];
     centroid = (1.0 / dimension_) * centroid;
     if (p.boundary) {
       addTo(boundary_[p.target].normal, a);
@@ -271,16 +287,18 @@ void DualMesh::sweptVolumes(const std::vector<Vec3>& before, const std::vector<V
   }
   edgeSwept.assign(edges_.size(), 0.0);
   boundarySwept.assign(boundary_.size(), 0.0);
+  const std::vector<Vec3> start = recipePoints(before), mid = recipePoints(middle),
+                          end = recipePoints(after), moved = recipePoints(motion);
   for (const Piece& p : pieces_) {
     // Swept volume = integral over the motion of A(t) . mean corner velocity; A(t) is linear
     // (2D) or quadratic (3D) in t, so the midpoint or Simpson rule is exact.
-    Vec3 velocity = corner(motion, p.corners[0]) + corner(motion, p.corners[1]);
+    Vec3 velocity = moved[p.corners[0]] + moved[p.corners[1]];
     if (dimension_ == 3)
-      velocity = velocity + corner(motion, p.corners[2]);
+      velocity = velocity + moved[p.corners[2]];
     velocity = (1.0 / dimension_) * velocity;
-    Vec3 meanArea = area(middle, p);
+    Vec3 meanArea = pieceArea(mid, p);
     if (dimension_ == 3)
-      meanArea = (1.0 / 6.0) * (area(before, p) + 4.0 * meanArea + area(after, p));
+      meanArea = (1.0 / 6.0) * (pieceArea(start, p) + 4.0 * meanArea + pieceArea(end, p));
     (p.boundary ? boundarySwept : edgeSwept)[p.target] += dot(meanArea, velocity);
   }
 }

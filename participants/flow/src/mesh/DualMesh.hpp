@@ -72,6 +72,11 @@ private:
   int recipe(const int* nodes, int count);
   Vec3 corner(const std::vector<Vec3>& x, int recipe) const;
   Vec3 area(const std::vector<Vec3>& x, const Piece& p) const;
+  // Every recipe's point for one set of node positions, computed as corner() does: a recipe is
+  // shared by the pieces around it, so once per recipe instead of per piece corner (the geometry
+  // update was a third of a coupled flow step).
+  std::vector<Vec3> recipePoints(const std::vector<Vec3>& x) const;
+  Vec3 pieceArea(const std::vector<Vec3>& points, const Piece& p) const;
 
   int dimension_;
   Halo halo_;

@@ -3,14 +3,13 @@
 test 2308; data/schmitt-charpin-test2308-cp.csv). The wing surface of the Gmsh mesh (its "wing"
 triangles, matched by coordinates to the rows of steady-cp-wing.csv) is cut by the planes y = eta b
 of the seven stations; x/c is local to each station's chord (planform of make_geometry.py).
-Prints per station the upper-surface shocks: every shock-like rise (a local maximum of
-dCp/d(x/c) over 0.1 <= x/c <= 0.9 of at least 3 and at least half the steepest, 0.1 chord or more
-from a stronger one; a measured
-rise between neighbouring taps is placed at their midpoint), the rear one of them (the lambda's rear
-shock inboard, the merged shock outboard) and the steepest; and the RMS of computed minus measured
-Cp at the taps (computed Cp interpolated linearly along the cut). Writes the table to results/ and the figure to
-docs/validation/. Usage:
-  compare_experiment.py LABEL MESH.msh OUTPUT/steady-cp-wing.csv [LABEL MESH CSV ...]"""
+Prints per station the upper-surface shocks and the RMS of computed minus measured Cp at the taps
+(computed Cp interpolated linearly along the cut). A shock is a local maximum of dCp/d(x/c) in
+0.1 <= x/c <= 0.9 of at least 3 and at least half the station's steepest, 0.1 chord or more from a
+stronger one (a measured rise between neighbouring taps sits at their midpoint); "rear" is the aft
+one of them (the lambda's rear shock inboard, the merged shock outboard), "steepest" the strongest.
+Writes the table to results/onera-m6-experiment.csv, the figure to docs/validation/. Usage:
+  /usr/bin/python3 compare_experiment.py LABEL MESH.msh OUTPUT/steady-cp-wing.csv [LABEL MESH CSV ...]"""
 import csv
 import math
 import os
@@ -126,17 +125,16 @@ if not runs or len(runs) % 3:
     sys.exit(__doc__)
 runs = [(runs[k], computed_sections(runs[k + 1], runs[k + 2], etas)) for k in range(0, len(runs), 3)]
 
-table = []
+table, grid = [], np.arange(0.0, 1.0, 0.002)
 for eta in etas:
     up = measured[eta]["upper"]
     xm = 0.5 * (up[1:, 0] + up[:-1, 0])
     all_m, xs_m = shocks(xm, np.diff(up[:, 1]) / np.diff(up[:, 0]))
     for label, sections in runs:
         xu, cu, xl, cl = sections[eta]
-        grid = np.arange(0.0, 1.0, 0.002)
         all_c, xs_c = shocks(grid, np.gradient(np.interp(grid, xu, cu), grid))
-        diff = np.concatenate([np.interp(measured[eta]["upper"][:, 0], xu, cu) - measured[eta]["upper"][:, 1],
-                               np.interp(measured[eta]["lower"][:, 0], xl, cl) - measured[eta]["lower"][:, 1]])
+        lo = measured[eta]["lower"]
+        diff = np.concatenate([np.interp(up[:, 0], xu, cu) - up[:, 1], np.interp(lo[:, 0], xl, cl) - lo[:, 1]])
         table.append({"mesh": label, "station_eta": "%.2f" % eta,
                       "shocks_measured": " ".join("%.3f" % v for v in all_m),
                       "shocks_computed": " ".join("%.3f" % v for v in all_c),
@@ -144,7 +142,7 @@ for eta in etas:
                       "rear_computed": "%.3f" % all_c[-1] if all_c else "",
                       "steepest_measured": "%.3f" % xs_m, "steepest_computed": "%.3f" % xs_c,
                       "rms_dcp": "%.4f" % math.sqrt(np.mean(diff ** 2)),
-                      "rms_dcp_upper": "%.4f" % math.sqrt(np.mean(diff[:len(measured[eta]["upper"])] ** 2)),
+                      "rms_dcp_upper": "%.4f" % math.sqrt(np.mean(diff[:len(up)] ** 2)),
                       "max_abs_dcp": "%.3f" % np.max(np.abs(diff))})
 
 os.makedirs(os.path.join(here, "results"), exist_ok=True)
@@ -179,6 +177,7 @@ handles, labels = axes.flat[0].get_legend_handles_labels()
 axes.flat[-1].axis("off")
 axes.flat[-1].legend(handles, labels, loc="center", fontsize=9,
                      title="ONERA M6, M 0.8395, $\\alpha$ 3.06°\nexperiment: AGARD-AR-138 B1, test 2308")
+fig.tight_layout()
 figure = os.path.join(here, "..", "..", "..", "..", "docs", "validation", "onera-m6-experiment.png")
 fig.savefig(figure, dpi=110, bbox_inches="tight")
 print("wrote", os.path.relpath(result), "and", os.path.relpath(os.path.normpath(figure)))

@@ -12,6 +12,8 @@ a bounded number of runs. Cases:
   crossing    two modes whose frequencies cross at V* 0.5; the one made of structural mode 2
               goes unstable at 0.7, below the other's frequency there: named by shape, mode 2
               (no start given: from the envelope's low end, 0.1);
+  fast        the least damped mode (40 Hz, flat damping) is not the one that crosses (12 Hz, its
+              damping falling to zero at 0.5): the scan follows each mode's trend, not the minimum's;
   estimated   the crossing case started from a cheap model's estimate: a model flutters 4 % higher,
               searched first by the tool itself;
   slow        the measured mode is slower than the --frequency guess: the record is run again
@@ -88,6 +90,10 @@ def respond(case, vstar, folder, duration=None, fail_above=None):
         za, zb = 0.06, 0.04 - 0.2 * (vstar - 0.5)  # B: zero at 0.7
         a, b = oscillation(t, za, fa), oscillation(t, zb, fb, 0.7, 0.4)
         write_modal(folder, t, np.column_stack([a + 0.3 * b, 0.2 * a + b]), [10.0, 30.0])
+    elif case == "fast":  # the least damped mode (40 Hz, mode 2) is not the one that crosses (12 Hz, mode 1)
+        a = oscillation(t, 0.1 - 0.5 * (vstar - 0.3), 12.0)
+        b = oscillation(t, 0.02, 40.0, 0.5, 0.2)
+        write_modal(folder, t, np.column_stack([a + 0.1 * b, 0.1 * a + b]), [10.0, 42.0])
     elif case == "slow":  # 6 Hz mode, the caller guessed 20 Hz
         a = oscillation(t, 0.02 - 0.1 * (vstar - 0.5), 6.0)
         write_modal(folder, t, np.column_stack([a, 0.05 * a]), [6.0, 30.0])
@@ -160,6 +166,13 @@ def check_modal(root, failures):
           f"{result['frequency_hz']:.2f} Hz, mode {result['flutter_mode']}")
     if abs(result["flutter_vstar"] / 0.7 - 1) > 0.005 or not result["flutter_mode"].startswith("mode 2"):
         failures.append(f"crossing branches: {result['flutter_vstar']}, {result['flutter_mode']}")
+    result, log = search(os.path.join(root, "fast"), modal + ["--start", "0.3"], "fast")
+    print(f"the least damped mode is not the one that crosses: flutter V* {result['flutter_vstar']:.4f} (0.5), "
+          f"mode {result['flutter_mode']}, {result['runs']} runs")
+    if abs(result["flutter_vstar"] / 0.5 - 1) > 0.005 or not result["flutter_mode"].startswith("mode 1") \
+            or result["runs"] > 6:
+        failures.append(f"fast least-damped mode: {result['flutter_vstar']}, {result['flutter_mode']}, "
+                        f"{result['runs']} runs:\n{log}")
     # a cheap model flutters 4 % higher (its responses are the case's at V*/1.04): searched first
     cheap = f"/usr/bin/python3 {os.path.abspath(__file__)} --respond crossing {{vstar}} {{dir}} --scale 1.04"
     result, log = search(os.path.join(root, "estimated"), modal + ["--estimate-runner", cheap], "crossing")

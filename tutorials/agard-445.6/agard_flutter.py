@@ -1,19 +1,26 @@
 #!/usr/bin/python3
-"""The AGARD 445.6 flutter point at M 0.499 from one command (Tether's main job).
+"""The AGARD 445.6 flutter boundary from one command: a flutter search per Mach number.
 
-    agard_flutter.py [--mesh quick|fine] [--jobs 2] [--workdir runs/quick] [--build ../../build]
+    agard_flutter.py [--mach 0.499 [0.678 ...]] [--mesh quick|fine] [--structure plate|modal|calculix]
+                     [--jobs 2] [--workdir runs/quick-plate] [--build ../../build]
 
-1. the flow mesh (make_mesh.py, Gmsh) unless it is there;
-2. an automated search over the speed index V* (the free-stream density at fixed Mach number
-   and speed: q/q_exp = (V*/0.4459)^2) with tools/flutter: coupled responses (agard_case.py) two
-   at a time, the damping of the tip trailing edge's motion from a matrix-pencil fit after the
-   excitation, bracketing from a damped start and regula falsi until the bracket is below
-   --tolerance; every run is kept in WORKDIR/V<vstar>/ and an interrupted search resumes;
-3. the table: V*, flutter dynamic pressure and frequency ratio against the experiment (Yates:
-   0.4459, 0.5353) and the thesis (107.5 % of the experimental pressure), and the plots
-   (plot_agard.py): tip histories, damping against V*, steady Cp at three span stations.
+Per Mach number (experiment.py: the test speed; the density sets V*):
+1. the flow mesh (make_mesh.py, Gmsh) unless it is there; the plate's wind-off modes;
+2. a start without knowing the answer: the quasi-steady vortex-lattice estimate (quasi_steady.py)
+   at the first Mach number; at the next ones the previous Mach number's flutter V* times the
+   ratio of the two estimates;
+3. tether-flutter search: coupled responses (agard_case.py) two at a time, every mode's damping
+   from the plate's response in its wind-off modes (modal-history.csv) with a band, each record
+   holding --cycles cycles of the slowest lightly damped mode after the pulse, runs cached by a
+   fingerprint of their inputs and programs (WORKDIR/M<mach>/), until the bracket is below
+   --tolerance;
+4. the table (V*, band, omega_f/omega_alpha, flutter dynamic pressure, the mode that goes
+   unstable, runs, minutes; against the experiment at M 0.499 only), WORKDIR/boundary.csv,
+   WORKDIR/flutter-boundary.png, and per Mach number V-g/V-f, tip response and steady Cp
+   (plot_agard.py).
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -21,11 +28,13 @@ import subprocess
 import sys
 import time
 
+import experiment
+import quasi_steady
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 FLUTTER = os.path.join(ROOT, "tools", "flutter", "tether-flutter")
-VSTAR_EXP, FREQUENCY_RATIO_EXP, OMEGA_ALPHA = 0.4459, 0.5353, 239.3
-VSTAR_THESIS = VSTAR_EXP * math.sqrt(1.075)  # 107.5 % of the experimental pressure
+VSTAR_THESIS = experiment.VSTAR_0499 * math.sqrt(1.075)  # 107.5 % of the experimental pressure
 
 
 def calculix_modes(args, workdir):
@@ -45,70 +54,175 @@ def calculix_modes(args, workdir):
     return modes
 
 
+def wind_off_modes(args, workdir):
+    """The plate's first four modes (structure-plate analysis = modes): WORKDIR/wind-off/modes.csv.
+    The estimate and the first records' length come from them (Yates' and CalculiX's modes are of
+    the same wing)."""
+    folder = os.path.join(workdir, "wind-off")
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "modes.in"), "w") as f:
+        f.write(f"model.file = {os.path.abspath(args.plate_file)}\nanalysis = modes\nmodes.count = 4\n"
+                f"output.directory = {folder}\n")
+    subprocess.run([os.path.join(os.path.abspath(args.build), "participants", "structure", "structure-plate"),
+                    os.path.join(folder, "modes.in")], check=True, stdout=subprocess.DEVNULL)
+    return os.path.join(folder, "modes.csv")
+
+
+def search(args, mach, mesh, estimate, frequency, extra, workdir):
+    case = (f"{sys.executable} {os.path.join(HERE, 'agard_case.py')} --mach {mach} --vstar {{vstar}} "
+            f"--duration {{duration}} --mesh-file {mesh} --structure {args.structure} "
+            f"--plate-file {os.path.abspath(args.plate_file)} --build {os.path.abspath(args.build)} {extra}")
+    history = "modal-history.csv" if args.structure == "plate" else "history.csv"
+    command = [sys.executable, FLUTTER, "search", "--runner", case + " --out {dir}",
+               "--fingerprint", case + " --fingerprint", "--estimate", f"{estimate:.6f}",
+               "--workdir", workdir, "--history", os.path.join("structure-output", history), "--modal", "q*",
+               "--time-column", "time", "--after", str(args.after), "--cycles", str(args.cycles),
+               "--frequency", f"{frequency:.4f}", "--max-duration", str(args.max_duration),
+               "--factor", str(args.factor), "--tolerance", str(args.tolerance), "--jobs", str(args.jobs)]
+    code = subprocess.call(command)
+    if code != 0:
+        sys.exit(f"agard: the search at M {mach} failed (exit {code}); its runs are in {workdir}")
+    with open(os.path.join(workdir, "flutter.json")) as f:
+        return json.load(f)
+
+
+def row_of(mach, summary, seconds):
+    flow = experiment.conditions(mach, summary["flutter_vstar"])
+    return {"mach": mach, "vstar": summary["flutter_vstar"], "vstar_low": summary["band"][0],
+            "vstar_high": summary["band"][1],
+            "frequency_ratio": 2 * math.pi * summary["frequency_hz"] / experiment.OMEGA_ALPHA,
+            "frequency_hz": summary["frequency_hz"], "dynamic_pressure_pa": flow["dynamic_pressure"],
+            "density": flow["density"], "mode": summary["flutter_mode"], "runs": summary["runs"],
+            "minutes": seconds / 60, "fewest_cycles": summary["fewest_cycles"],
+            "estimators_disagree_at": " ".join(f"{v:.4f}" for v in summary["estimators_disagree_at"]),
+            "speed_assumed": experiment.speed(mach)[1]}
+
+
+def print_table(rows, args, minutes):
+    print(f"\nAGARD 445.6 weakened, {args.mesh} mesh, {args.structure}: {sum(r['runs'] for r in rows)} coupled "
+          f"runs, {minutes:.1f} min")
+    print("%6s %8s %17s %9s %9s %10s %5s %6s  %s" % ("M", "V*", "band", "wf/wa", "f [Hz]", "q_f [Pa]", "runs",
+                                                   "min", "unstable mode"))
+    for r in rows:
+        note = " (a = 335 m/s assumed)" if r["speed_assumed"] else ""
+        flag = f"  estimators disagree at V* {r['estimators_disagree_at']}" if r["estimators_disagree_at"] else ""
+        print("%6.3f %8.4f  [%6.4f, %6.4f] %9.4f %9.2f %10.1f %5d %6.1f  %s%s%s" % (
+            r["mach"], r["vstar"], r["vstar_low"], r["vstar_high"], r["frequency_ratio"], r["frequency_hz"],
+            r["dynamic_pressure_pa"], r["runs"], r["minutes"], r["mode"], note, flag))
+    for r in rows:
+        if abs(r["mach"] - 0.499) < 5e-4:
+            pressure = (r["vstar"] / experiment.VSTAR_0499) ** 2
+            print("\nM 0.499 against the experiment (Yates):")
+            print("%-40s %10s %11s %8s" % ("", "Tether", "experiment", "error"))
+            for name, value, reference in (("speed index V*", r["vstar"], experiment.VSTAR_0499),
+                                           ("flutter dynamic pressure / experiment", pressure, 1.0),
+                                           ("frequency ratio omega_f / omega_alpha", r["frequency_ratio"],
+                                            experiment.FREQUENCY_RATIO_0499)):
+                print("%-40s %10.4f %11.4f %+7.1f %%" % (name, value, reference, 100 * (value / reference - 1)))
+            print("%-40s %10.4f (+7.5 %% pressure, V* %+.1f %%)" % (
+                "thesis (Zheng 2005): V*", VSTAR_THESIS, 100 * (VSTAR_THESIS / experiment.VSTAR_0499 - 1)))
+
+
+def plot_boundary(rows, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = sorted(rows, key=lambda r: r["mach"])
+    m = [r["mach"] for r in rows]
+    fig, (av, af) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+    av.errorbar(m, [r["vstar"] for r in rows],
+                yerr=[[r["vstar"] - r["vstar_low"] for r in rows], [r["vstar_high"] - r["vstar"] for r in rows]],
+                fmt="o-", capsize=4, label="Tether (Euler + plate, automated search; band: damping bands)")
+    af.plot(m, [r["frequency_ratio"] for r in rows], "o-")
+    av.plot([0.499], [experiment.VSTAR_0499], "g*", ms=13, label="experiment (Yates), M 0.499")
+    af.plot([0.499], [experiment.FREQUENCY_RATIO_0499], "g*", ms=13)
+    av.set_ylabel("flutter speed index V*")
+    af.set_ylabel("ω_f / ω_α")
+    af.set_xlabel("Mach number")
+    av.set_title("AGARD 445.6 weakened: flutter boundary")
+    for ax in (av, af):
+        ax.grid(True, alpha=0.3)
+    av.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--mesh", choices=["quick", "fine"], default="quick")
+    p.add_argument("--mach", type=float, nargs="+", default=[0.499],
+                   help=f"Mach numbers (the experiment's: {' '.join(f'{m:g}' for m in experiment.MACH_NUMBERS)})")
+    p.add_argument("--mesh", choices=["coarse", "quick", "fine"], default="quick")
     p.add_argument("--structure", choices=["plate", "modal", "calculix"], default="plate",
                    help="calculix: the plate written with quadrilaterals (make-agard-plate --quads, "
                         "Spain et al. with G12 fitted), its modes computed by CalculiX (calculix-modes)")
+    p.add_argument("--plate-file", default=os.path.join(ROOT, "participants", "structure", "data", "agard-445.6",
+                                                        "agard-plate-12x20-spain-g12.bdf"))
     p.add_argument("--calculix-modes", type=int, default=6, help="--structure calculix: modes kept")
     p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--workdir", help="default: runs/<mesh>")
-    p.add_argument("--start", type=float, default=0.43, help="a damped speed index to start from")
-    p.add_argument("--factor", type=float, default=1.10, help="growth of V* while bracketing")
+    p.add_argument("--workdir", help="default: runs/<mesh>-<structure>")
+    p.add_argument("--factor", type=float, default=1.10, help="growth of V* per scan step")
     p.add_argument("--tolerance", type=float, default=0.02, help="final bracket width relative to V*")
-    p.add_argument("--duration", type=float, default=0.14, help="s of response per run")
+    p.add_argument("--cycles", type=float, default=4, help="cycles of the slowest lightly damped mode per record")
+    p.add_argument("--max-duration", type=float, default=0.6, help="longest record, s")
     p.add_argument("--after", type=float, default=0.02, help="s skipped before the damping fit (the pulse)")
     p.add_argument("--extra", default="", help="more agard_case.py options, e.g. '--dt 0.001'")
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
     p.add_argument("--mesh-dir", default=os.path.join(HERE, "mesh"), help="where the flow mesh is (made if missing)")
     args = p.parse_args()
+    for mach in args.mach:
+        try:
+            experiment.speed(mach)
+        except ValueError as error:
+            p.error(str(error))
     workdir = os.path.abspath(args.workdir or os.path.join(HERE, "runs", f"{args.mesh}-{args.structure}"))
     os.makedirs(workdir, exist_ok=True)
     begin = time.time()
-
     mesh = os.path.join(os.path.abspath(args.mesh_dir), f"agard-{args.mesh}.msh")
     if not os.path.exists(mesh):
         subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "--size", args.mesh, "--out",
                         os.path.dirname(mesh)], check=True)
-    print(f"agard: mesh {mesh}; search in {workdir} ({args.jobs} runs at a time)", flush=True)
-
+    modes = wind_off_modes(args, workdir)
+    _, frequencies, _, _ = quasi_steady.read_mode_table(modes)
+    # The first records: --cycles of a mode between first bending and first torsion, which
+    # coalesce; their harmonic mean (15.3 Hz for the plate), the lower of the usual means: with the
+    # geometric mean (19.0 Hz) the first run at M 0.499 held 3.7 cycles of the bending branch
+    # (16.1 Hz) and was run again. Later records follow the measured modes.
+    frequency = 2 * frequencies[0] * frequencies[1] / (frequencies[0] + frequencies[1])
     extra = args.extra
     if args.structure == "calculix":
         extra += " --modes-file " + calculix_modes(args, workdir)
-    runner = (f"{sys.executable} {os.path.join(HERE, 'agard_case.py')} --vstar {{vstar}} --out {{dir}} "
-              f"--mesh-file {mesh} --structure {args.structure} --duration {args.duration} --build {os.path.abspath(args.build)} {extra}")
-    search = [sys.executable, FLUTTER, "search", "--runner", runner, "--start", str(args.start),
-              "--workdir", workdir, "--history", os.path.join("structure-output", "history.csv"),
-              "--column", "w_240" if args.structure == "plate" else "uz", "--time-column", "time", "--after", str(args.after),
-              "--factor", str(args.factor), "--tolerance", str(args.tolerance), "--jobs", str(args.jobs),
-              "--pencil-modes", "6"]  # the flutter mode, the bending mode and the Nyquist ripple
-    subprocess.run(search, check=True)
-    with open(os.path.join(workdir, "flutter.json")) as f:
-        summary = json.load(f)
-    seconds = time.time() - begin
-
-    vstar = summary["flutter_vstar"]
-    ratio = 2 * math.pi * summary["frequency_hz"] / OMEGA_ALPHA
-    pressure = (vstar / VSTAR_EXP) ** 2
-    rows = [("speed index V*", vstar, VSTAR_EXP, 100 * (vstar / VSTAR_EXP - 1)),
-            ("flutter dynamic pressure / experiment", pressure, 1.0, 100 * (pressure - 1)),
-            ("frequency ratio omega_f / omega_alpha", ratio, FREQUENCY_RATIO_EXP, 100 * (ratio / FREQUENCY_RATIO_EXP - 1))]
-    print("\nAGARD 445.6 weakened, M 0.499 (%s mesh, %s): %d coupled runs, %.1f min"
-          % (args.mesh, args.structure, summary["runs"], seconds / 60))
-    print("%-40s %10s %11s %8s" % ("", "Tether", "experiment", "error"))
-    for name, value, reference, error in rows:
-        print("%-40s %10.4f %11.4f %+7.1f %%" % (name, value, reference, error))
-    print("%-40s %10.4f (+7.5 %% pressure, V* %+.1f %%)" % ("thesis (Zheng 2005): V*", VSTAR_THESIS,
-                                                            100 * (VSTAR_THESIS / VSTAR_EXP - 1)))
+    print(f"agard: mesh {mesh}; {args.structure}; wind-off modes {', '.join(f'{f:.2f}' for f in frequencies)} Hz; "
+          f"searches in {workdir} ({args.jobs} runs at a time)", flush=True)
+    rows, previous = [], None
+    for mach in args.mach:
+        started = time.time()
+        cheap = quasi_steady.estimate(mach, modes)["vstar"]
+        start = previous[1] * cheap / previous[0] if previous else cheap
+        how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
+               else "the quasi-steady vortex-lattice estimate")
+        print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; quasi-steady V* {cheap:.4f})", flush=True)
+        summary = search(args, mach, mesh, start, frequency, extra, os.path.join(workdir, f"M{mach:.3f}"))
+        rows.append(row_of(mach, summary, time.time() - started))
+        previous = (cheap, summary["flutter_vstar"], mach)
+        plots = subprocess.run([sys.executable, os.path.join(HERE, "plot_agard.py"),
+                                os.path.join(workdir, f"M{mach:.3f}"), "--mach", str(mach), "--structure",
+                                args.structure], capture_output=True, text=True)
+        sys.stdout.write(plots.stdout)
+        if plots.returncode != 0:
+            sys.stderr.write("agard: plots failed: " + plots.stderr[-2000:])
+    minutes = (time.time() - begin) / 60
+    print_table(rows, args, minutes)
+    with open(os.path.join(workdir, "boundary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    plot_boundary(rows, os.path.join(workdir, "flutter-boundary.png"))
     with open(os.path.join(workdir, "result.json"), "w") as f:
-        json.dump({"vstar": vstar, "pressure_ratio": pressure, "frequency_ratio": ratio,
-                   "runs": summary["runs"], "minutes": seconds / 60, "mesh": args.mesh}, f, indent=1)
-    plots = subprocess.run([sys.executable, os.path.join(HERE, "plot_agard.py"), workdir, args.structure],
-                           capture_output=True, text=True)
-    sys.stdout.write(plots.stdout)
-    if plots.returncode != 0:
-        sys.stderr.write("agard: plots failed: " + plots.stderr[-2000:])
+        json.dump({"rows": rows, "minutes": minutes, "mesh": args.mesh, "structure": args.structure}, f, indent=1)
+    print(f"agard: {workdir}/boundary.csv, flutter-boundary.png; per Mach number M*/vg-vf.png, tip-response.png, "
+          f"steady-cp.png")
 
 
 if __name__ == "__main__":

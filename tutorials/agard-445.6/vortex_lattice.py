@@ -44,12 +44,16 @@ def horseshoe_w(points, a, b, far=1e3):
     return v[:, 2]
 
 
-def solve(mach, nc, ns):
+def lattice(mach, nc, ns):
+    """The lattice of the planform in the Prandtl-Glauert-Goethert frame: bound-vortex ends and
+    control points (stretched x), the bound vortices' physical midpoints (load points), their
+    spanwise widths, and the influence matrix (w at each control point per unit circulation of
+    each horseshoe and its image across the root)."""
     beta = math.sqrt(1 - mach * mach)
     lead = lambda y: TIP_LE * y / SEMISPAN
     chord = lambda y: ROOT_CHORD + (TIP_CHORD - ROOT_CHORD) * y / SEMISPAN
     ys = np.linspace(0, SEMISPAN, ns + 1)
-    bound_a, bound_b, control, x_quarter = [], [], [], []
+    bound_a, bound_b, control, load = [], [], [], []
     for j in range(ns):
         y0, y1 = ys[j], ys[j + 1]
         ym = 0.5 * (y0 + y1)
@@ -59,8 +63,8 @@ def solve(mach, nc, ns):
             bound_a.append([xa / beta, y0, 0.0])
             bound_b.append([xb / beta, y1, 0.0])
             control.append([(lead(ym) + chord(ym) * (i + 0.75) / nc) / beta, ym, 0.0])
-            x_quarter.append(0.5 * (xa + xb))
-    bound_a, bound_b, control = map(np.array, (bound_a, bound_b, control))
+            load.append([0.5 * (xa + xb), ym, 0.0])
+    bound_a, bound_b, control, load = map(np.array, (bound_a, bound_b, control, load))
     mirror = np.array([1.0, -1.0, 1.0])
     n = len(control)
     influence = np.zeros((n, n))
@@ -68,14 +72,21 @@ def solve(mach, nc, ns):
         # the panel and its image across y = 0 (image bound vortex runs the other way)
         influence[:, k] = horseshoe_w(control, bound_a[k], bound_b[k]) + \
             horseshoe_w(control, bound_b[k] * mirror, bound_a[k] * mirror)
+    physical_control = control * np.array([beta, 1.0, 1.0])
+    return {"control": physical_control, "load": load, "span": bound_b[:, 1] - bound_a[:, 1],
+            "influence": influence, "beta": beta}
+
+
+def solve(mach, nc, ns):
+    lat = lattice(mach, nc, ns)
     alpha = 1.0  # linear: per radian of the stretched wing's incidence
-    gamma = np.linalg.solve(influence, -alpha * np.ones(n))
-    span = bound_b[:, 1] - bound_a[:, 1]
+    gamma = np.linalg.solve(lat["influence"], -alpha * np.ones(len(lat["span"])))
+    span = lat["span"]
     lift = float(np.sum(gamma * span))  # Kutta-Joukowski, rho = U = 1
-    area_stretched = 0.5 * (ROOT_CHORD + TIP_CHORD) * SEMISPAN / beta
+    area_stretched = 0.5 * (ROOT_CHORD + TIP_CHORD) * SEMISPAN / lat["beta"]
     cl_alpha_inc = 2 * lift / area_stretched / alpha
-    x_cp = float(np.sum(gamma * span * np.array(x_quarter))) / lift
-    return cl_alpha_inc / beta, x_cp
+    x_cp = float(np.sum(gamma * span * lat["load"][:, 0])) / lift
+    return cl_alpha_inc / lat["beta"], x_cp
 
 
 def main():

@@ -11,6 +11,9 @@ import numpy as np
 from .damping import damping, read_history
 from .modal import modal_damping, read_columns
 
+# Modes damped less than this are measured: the record must hold enough cycles of each.
+LIGHTLY_DAMPED = 0.1
+
 
 def comment_values(path, key):
     """The numbers of a '# key: a b c' line before the header, or None."""
@@ -46,9 +49,16 @@ def analyse(path, options):
         if not modes:
             raise ValueError(f"{path}: no vibration mode found in the record")
         critical = modes[0]
+        # The record must hold enough cycles of every lightly damped mode, not only of the least
+        # damped one: a fast mode can be the least damped while the slower flutter mode is about to
+        # cross (AGARD at V* 0.43: the 78 Hz second torsion at zeta 0.029, the 20 Hz flutter mode
+        # at 0.039).
+        light = [m for m in modes if m["zeta"] < LIGHTLY_DAMPED] or [critical]
+        slowest = min(light, key=lambda m: m["frequency"])
         return {"zeta": critical["zeta"], "zeta_band": critical["zeta_band"],
                 "frequency": critical["frequency"], "mode": critical["structural_mode"],
-                "cycles": critical["cycles"], "estimators_disagree": critical["estimators_disagree"],
+                "record_frequency": slowest["frequency"], "cycles": slowest["cycles"],
+                "estimators_disagree": critical["estimators_disagree"],
                 "log_decrement_zeta": critical["log_decrement_zeta"], "modes": modes,
                 "peaks": int(critical["cycles"])}
     t, x = read_history(path, options.column, options.after, options.time_column)

@@ -84,8 +84,8 @@ class Search:
         if not self.uses_duration():
             return None
         done = [r for r in self.results.values() if r.get("frequency", 0) > 0]
-        frequency = (min(done, key=lambda r: abs(r["vstar"] - vstar))["frequency"] if done
-                     else self.args.frequency)
+        nearest = min(done, key=lambda r: abs(r["vstar"] - vstar)) if done else None
+        frequency = nearest.get("record_frequency", nearest["frequency"]) if nearest else self.args.frequency
         seconds = self.args.after + self.args.cycles * 1.05 / frequency
         return min(self.args.max_duration, math.ceil(seconds * 100 - 1e-9) / 100)
 
@@ -112,7 +112,11 @@ class Search:
                 result = self.runaway(vstar, folder, code)
             open(os.path.join(folder, "done"), "w").close()
         if result is None:
-            result = self.analyse(folder)
+            try:
+                result = self.analyse(folder)
+            except (OSError, ValueError, IndexError, np.linalg.LinAlgError) as error:
+                raise RuntimeError(f"V* {vstar}: the run's history cannot be analysed ({error}); "
+                                   f"see {folder}/runner.log") from None
         result.update({"vstar": vstar, "duration": duration, "folder": folder,
                        "seconds": time.time() - started})
         return key, result
@@ -143,10 +147,11 @@ class Search:
         """The same V* again with a longer record if the measured mode had too few cycles."""
         if not self.uses_duration() or r.get("runaway") or r["cycles"] >= self.args.cycles - 0.05:
             return key, r
-        longer = math.ceil((self.args.after + self.args.cycles * 1.05 / r["frequency"]) * 100) / 100
+        slowest = r.get("record_frequency", r["frequency"])
+        longer = math.ceil((self.args.after + self.args.cycles * 1.05 / slowest) * 100) / 100
         if longer <= r["duration"] or longer > self.args.max_duration:
             return key, r
-        print(f"  V* {r['vstar']:.4f}: {r['cycles']:.1f} cycles of the {r['frequency']:.1f} Hz mode in "
+        print(f"  V* {r['vstar']:.4f}: {r['cycles']:.1f} cycles of the {slowest:.1f} Hz mode in "
               f"its record; again with {longer:g} s", flush=True)
         return self.run_one(r["vstar"], longer)
 
@@ -165,8 +170,9 @@ class Search:
             self.results[key] = r
             flag = "  (estimators disagree)" if r.get("estimators_disagree") else ""
             band = r.get("zeta_band", [r["zeta"]] * 2)
+            others = "".join(f"; {m['frequency']:.1f} Hz {m['zeta']:+.4f}" for m in r.get("modes", [])[1:4])
             print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} [{band[0]:+.5f}, {band[1]:+.5f}] of mode "
-                  f"{r.get('mode', '?')}, f {r['frequency']:.2f} Hz, {r['cycles']:.1f} cycles, "
+                  f"{r.get('mode', '?')}, f {r['frequency']:.2f} Hz{others}; {r['cycles']:.1f} cycles, "
                   f"{r['seconds']:.0f} s{flag}", flush=True)
         self.save()
         return [r for _, r in done]
@@ -195,14 +201,24 @@ class Search:
         return [low + (high - low) * k / (self.args.jobs - 1) for k in range(self.args.jobs)]
 
     def predicted_crossing(self):
-        """Where the line through the two highest damped runs reaches zero (None if it does not fall)."""
-        damped = [r for r in self.points() if r["zeta"] > 0]
-        if len(damped) < 2:
-            return None
-        a, b = damped[-2], damped[-1]
-        if not b["zeta"] < a["zeta"]:
-            return None
-        return b["vstar"] + (b["vstar"] - a["vstar"]) * b["zeta"] / (a["zeta"] - b["zeta"])
+        """The lowest V* where a mode's damping, continued along the line through its two highest
+        damped runs, reaches zero (None if no mode's damping falls there). Per mode, followed by
+        shape: the least damped mode at the top of the scan need not be the one that will cross
+        (AGARD at V* 0.38-0.40: the 79 Hz second torsion, rising, above the falling flutter mode)."""
+        points = self.points()
+        series = [[(r["vstar"], r["zeta"]) for r in points]]  # the least damped mode's, for single signals
+        series += [[(v, m["zeta"]) for v, m in b["points"]] for b in tracking.branches(points)]
+        top = max(r["vstar"] for r in points)
+        best = None
+        for line in series:
+            damped = [p for p in line if p[1] > 0]
+            if len(damped) < 2 or damped[-1][0] != top or line[-1][0] != top:
+                continue
+            (va, za), (vb, zb) = damped[-2], damped[-1]
+            if zb < za:
+                zero = vb + (vb - va) * zb / (za - zb)
+                best = zero if best is None else min(best, zero)
+        return best
 
     def next_scan(self):
         """The next runs up: factor steps, or runs straddling the trend's predicted crossing where
@@ -294,13 +310,28 @@ class Search:
         high = min(low + 2 * half, hi - margin)
         return self.spaced(low, high)
 
+    def crossing_zetas(self, lo, hi):
+        """The damping at the bracket's ends of the mode that crosses: the branch divergent at hi,
+        followed by shape to lo — not the least damped mode's, which below the crossing may be
+        another mode (AGARD at M 0.499: the 79 Hz second torsion, ζ 0.03, while the 20 Hz flutter
+        mode falls from 0.09). Its zero is the flutter point; the least damped mode's line would
+        mix two modes. Falls back to the least damped mode's where the branch is not found or
+        its signs do not bracket."""
+        branch = tracking.unstable_branch(self.points(), lo["vstar"], hi["vstar"])
+        if branch:
+            at = dict(branch["points"])
+            if lo["vstar"] in at and hi["vstar"] in at and at[lo["vstar"]]["zeta"] > 0 >= at[hi["vstar"]]["zeta"]:
+                return at[lo["vstar"]], at[hi["vstar"]], branch["name"]
+        return lo, hi, None
+
     def refine(self, lo, hi):
-        """Illinois regula falsi. With two or more jobs a round's runs straddle the secant
-        estimate within the tolerance; a round whose runs all fall on one side is followed by a
-        secant + bisection round, which always halves the bracket."""
+        """Illinois regula falsi on the crossing mode's damping. With two or more jobs a round's
+        runs straddle the secant estimate within the tolerance; a round whose runs all fall on
+        one side is followed by a secant + bisection round, which always halves the bracket."""
         side, straddle = 0, self.args.jobs > 1
         while (hi["vstar"] - lo["vstar"]) / hi["vstar"] > self.args.tolerance:
-            zlo, zhi = lo["zeta"], hi["zeta"]
+            mlo, mhi, _ = self.crossing_zetas(lo, hi)
+            zlo, zhi = mlo["zeta"], mhi["zeta"]
             if side == -1:
                 zlo /= 2
             if side == 1:
@@ -327,24 +358,24 @@ class Search:
         def zero(za, zb):
             return lo["vstar"] + (hi["vstar"] - lo["vstar"]) * za / (za - zb) if za > 0 >= zb else None
 
-        weight = lo["zeta"] / (lo["zeta"] - hi["zeta"])
+        mlo, mhi, name = self.crossing_zetas(lo, hi)
+        weight = mlo["zeta"] / (mlo["zeta"] - mhi["zeta"])
         flutter = lo["vstar"] + (hi["vstar"] - lo["vstar"]) * weight
-        frequency = lo["frequency"] + (hi["frequency"] - lo["frequency"]) * weight
+        frequency = mlo["frequency"] + (mhi["frequency"] - mlo["frequency"]) * weight
         # The band: where the bands' lower and upper edges reach zero (an edge that does not
         # change sign in the bracket leaves the band open at the bracket's end).
-        low_edge = zero(lo["zeta_band"][0], hi["zeta_band"][0])
-        high_edge = zero(lo["zeta_band"][1], hi["zeta_band"][1])
+        low_edge = zero(mlo["zeta_band"][0], mhi["zeta_band"][0])
+        high_edge = zero(mlo["zeta_band"][1], mhi["zeta_band"][1])
         band = [low_edge if low_edge is not None else lo["vstar"],
                 high_edge if high_edge is not None else hi["vstar"]]
         results = self.points()
-        branch = tracking.unstable_branch(results, lo["vstar"], hi["vstar"])
         seen = [{"branch": b["name"], "bracket": [x, y], "vstar": v}
                 for b in tracking.branches(results) for x, y, v in tracking.crossings(b["points"])]
         seen += [{"branch": "least damped", "bracket": [x, y], "vstar": v}
                  for x, y, v in tracking.crossings([(r["vstar"], r) for r in results])]
-        disagree = [r["vstar"] for r in (lo, hi) if r.get("estimators_disagree")]
+        disagree = [r["vstar"] for r, m in ((lo, mlo), (hi, mhi)) if m.get("estimators_disagree")]
         return {"flutter_vstar": flutter, "band": sorted(band), "bracket": [lo["vstar"], hi["vstar"]],
-                "frequency_hz": frequency, "flutter_mode": branch["name"] if branch else lo.get("mode"),
+                "frequency_hz": frequency, "flutter_mode": name or hi.get("mode"),
                 "crossings": sorted(seen, key=lambda c: c["vstar"]), "runs": len(self.results),
                 "estimators_disagree_at": disagree,
                 "fewest_cycles": min(r["cycles"] for r in (lo, hi)),

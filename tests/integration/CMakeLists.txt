@@ -65,3 +65,10 @@ set_tests_properties(tutorial.agard_smoke PROPERTIES TIMEOUT 300 LABELS "integra
 add_test(NAME tutorial.agard_vortex_lattice
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/test_vortex_lattice.py)
 set_tests_properties(tutorial.agard_vortex_lattice PROPERTIES TIMEOUT 60 LABELS "unit")
+
+# The AGARD chain's flutter point on the coarse mesh against its regression reference (two
+# coupled responses at the reference -5 % / +5 %: damped / divergent, the zero within 2 %).
+add_test(NAME tutorial.agard_flutter_regression
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/regression_check.py
+                 --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/agard-regression)
+set_tests_properties(tutorial.agard_flutter_regression PROPERTIES TIMEOUT 300 LABELS "integration")

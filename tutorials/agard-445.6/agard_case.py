@@ -19,7 +19,7 @@ Procedure: the steady flow at alpha = 0, then the coupled response to a short "d
 tip mid-chord (a half-sine of --impulse N peak over --impulse-duration s: a tip deflection of
 about 0.6 mm, 8e-4 of the semi-span; a pulse on one step alone rings the plate's highest modes,
 which the three-level Newmark scheme does not damp), serial-implicit coupling with
---subiterations per step (4, which converges the coupling; the thesis' 2 do not) and IQN-ILS,
+--subiterations per step (3, which converge the coupling; the thesis' 2 do not) and IQN-ILS,
 node-to-element mapping with rotations between the flow's wing surface and the plate's
 mid-surface, the JST flux (its steady lift on the quick mesh is the closest to the vortex
 lattice's; README).
@@ -210,8 +210,8 @@ def main():
     p.add_argument("--mesh-file", help="a flow mesh (default: mesh/agard-<mesh>.msh, made by make_mesh.py)")
     p.add_argument("--dt", type=float, default=0.002, help="time step, s (thesis: 0.002)")
     p.add_argument("--duration", type=float, default=0.14, help="physical time of the response, s")
-    p.add_argument("--subiterations", type=int, default=4,
-                   help="coupling iterations per step (4: converged, README; the thesis used 2)")
+    p.add_argument("--subiterations", type=int, default=3,
+                   help="coupling iterations per step (3: converged to the damping fit's noise — README, Sub-iterations; the thesis used 2)")
     p.add_argument("--acceleration", choices=["none", "iqn-ils"], default="iqn-ils")
     p.add_argument("--impulse", type=float, default=1.5,
                    help="peak N of the half-sine dead force at the tip mid-chord (1.5: tip ~0.6 mm)")

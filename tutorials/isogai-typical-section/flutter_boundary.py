@@ -4,7 +4,8 @@
     flutter_boundary.py [--mach 0.70 0.825 ...] [--mesh thesis] [--jobs 2] [--workdir runs]
     flutter_boundary.py --plot-only results/boundary-warm-start.csv --output images/flutter-boundary.png
 
-Each search (tools/flutter/tether-flutter search) starts from a damped guess and keeps every run
+Each search (tools/flutter/tether-flutter search) starts without the answer — from Possio's linear
+flat-plate flutter point up to M 0.8, from the previous Mach number's answer above — and keeps every run
 in WORKDIR/M<mach>/, so an interrupted boundary resumes. Writes WORKDIR/boundary.csv and
 WORKDIR/flutter-boundary.png (with the thesis' points and linear flat-plate theory, Possio's,
 up to M 0.8: tools/flutter/possio.py).
@@ -19,8 +20,10 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FLUTTER = os.path.join(HERE, "..", "..", "tools", "flutter", "tether-flutter")
-# Damped starting guesses, a little below the published Euler boundary (thesis ch. 4).
-START = {0.70: 1.05, 0.75: 0.95, 0.80: 0.75, 0.825: 0.55, 0.85: 0.5, 0.875: 0.42, 0.88: 0.42, 0.89: 0.45, 0.90: 0.45}
+MACH = (0.70, 0.75, 0.80, 0.825, 0.85, 0.875, 0.88, 0.89, 0.90)
+# Where linear theory is a fair first guess (Possio's flat plate); above it each search starts
+# from the previous Mach number's answer.
+LINEAR_START_UP_TO = 0.8
 THESIS = [(0.70, 1.23), (0.825, 0.682), (0.875, 0.52)]
 RELEASE = 3 * 0.0628318530718 + 1e-3  # three forced plunge periods (2 pi / 100 rad/s each)
 from isogai_case import SECTION  # noqa: E402  (Isogai case A)
@@ -60,7 +63,7 @@ def plot(rows, path):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--mach", type=float, nargs="+", default=sorted(START))
+    p.add_argument("--mach", type=float, nargs="+", default=list(MACH))
     p.add_argument("--mesh", default="thesis", choices=["thesis", "coarse"])
     p.add_argument("--periods", type=float, default=10)
     p.add_argument("--jobs", type=int, default=2)
@@ -79,18 +82,29 @@ def main():
         return
     rows = []
     begin = time.time()
-    for mach in args.mach:
+    previous = None
+    for mach in sorted(args.mach):
+        # The start, without the answer: Possio's flat-plate flutter point (100 panels) up to
+        # M 0.8, the previous Mach number's Euler answer above; the search brackets from there.
+        if mach <= LINEAR_START_UP_TO or previous is None:
+            from tether_flutter import possio
+            start = possio.flutter_point(min(mach, LINEAR_START_UP_TO), panels=100, samples=80, k_max=0.5,
+                                         k_min=0.05, **SECTION)["vstar"]
+        else:
+            start = previous
         work = os.path.join(args.workdir, f"M{mach:.3f}")
         runner = (f"{os.path.join(HERE, 'isogai_case.py')} --mach {mach} --vstar {{vstar}} --out {{dir}} "
                   f"--mesh {args.mesh} --periods {args.periods} --build {os.path.abspath(args.build)} {args.extra}")
         started = time.time()
-        code = subprocess.call([FLUTTER, "search", "--runner", runner, "--start", str(START.get(mach, 0.6)),
+        print(f"M {mach}: the search starts at V* {start:.4f}", flush=True)
+        code = subprocess.call([FLUTTER, "search", "--runner", runner, "--estimate", f"{start:.6f}", "--factor", "1.1",
                                 "--workdir", work, "--after", str(RELEASE), "--jobs", str(args.jobs)])
         if code != 0:
             sys.exit(f"flutter search at M {mach} failed (exit {code}); its runs are in {work}")
         with open(os.path.join(work, "flutter.json")) as f:
             result = json.load(f)
         rows.append((mach, result["flutter_vstar"], result["frequency_hz"], result["runs"], time.time() - started))
+        previous = result["flutter_vstar"]
         print(f"M {mach}: flutter V* {result['flutter_vstar']:.4f}, {result['frequency_hz']:.2f} Hz, "
               f"{result['runs']} runs, {time.time() - started:.0f} s", flush=True)
     with open(os.path.join(args.workdir, "boundary.csv"), "w", newline="") as f:

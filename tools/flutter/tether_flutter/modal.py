@@ -9,10 +9,12 @@ it is named (the structural mode that carries most of its energy) and followed f
 not by frequency order, which changes where two branches cross.
 
 Uncertainty of each zeta: the fit repeated over fit windows (the record without its first or
-its last quarter) and two model orders; the band is their range. A second estimator — the
-logarithmic decrement of the channel the mode dominates (where it carries >= CLEAN of that
-channel's energy), with the other modes' fitted parts subtracted from it — is compared with that band: outside it
-by more than the band's own width, the estimators disagree and the result says so.
+its last quarter) and two model orders; the band is their range. Two other estimators on the
+channel the mode dominates — a pencil of that channel alone, and the logarithmic decrement of
+its peaks (where the mode carries >= CLEAN of the channel's energy) with the other modes' fitted
+parts and drifts subtracted — are compared with that band: outside it by more than its width (at least
+1e-3) or, for the decrement, twice its own standard error, the estimators disagree and the
+result says so.
 """
 import math
 
@@ -62,18 +64,20 @@ def fit_poles(t, q, order, weights=None, max_samples=400):
     found = []
     for z, a in zip(poles, residues):
         s = np.log(z) / dt
-        if s.imag <= 0:  # one of each conjugate pair; drifts and offsets are fitted, not reported
+        real = abs(z.imag) < 1e-12 * abs(z)  # a drift or offset: fitted, subtracted, not a mode
+        if s.imag <= 0 and not real:  # one of each conjugate pair
             continue
-        zeta = -s.real / abs(s)
-        found.append({"zeta": float(zeta), "frequency": float(s.imag / (2 * math.pi)), "pole": complex(s),
-                      "shape": a / w, "energy": float(np.sum(np.abs(a) ** 2)), "start": float(t[0])})
+        zeta = -s.real / abs(s) if abs(s) > 0 else 1.0
+        found.append({"zeta": float(zeta), "frequency": float(max(s.imag, 0.0) / (2 * math.pi)), "pole": complex(s),
+                      "shape": a / w, "energy": float(np.sum(np.abs(a) ** 2)), "start": float(t[0]),
+                      "oscillating": not real})
     return found
 
 
-def modes_of(t, q, order, weights, max_frequency):
+def modes_of(t, q, order, weights, max_frequency, fit=None):
     """The fit's vibration modes: oscillating poles below max_frequency, not transients, not noise."""
-    poles = [p for p in fit_poles(t, q, order, weights)
-             if p["zeta"] < TRANSIENT_ZETA and p["frequency"] < max_frequency]
+    poles = [p for p in (fit if fit is not None else fit_poles(t, q, order, weights))
+             if p["oscillating"] and p["zeta"] < TRANSIENT_ZETA and p["frequency"] < max_frequency]
     if not poles:
         return []
     strongest = max(p["energy"] for p in poles)
@@ -81,8 +85,9 @@ def modes_of(t, q, order, weights, max_frequency):
 
 
 def contribution(mode, channel, t):
-    """The fitted signal of one mode (its pole pair) in one channel at the times t."""
-    return 2 * np.real(mode["shape"][channel] * np.exp(mode["pole"] * (np.asarray(t) - mode["start"])))
+    """The fitted signal of one pole (an oscillating one's pair) in one channel at the times t."""
+    part = np.real(mode["shape"][channel] * np.exp(mode["pole"] * (np.asarray(t) - mode["start"])))
+    return 2 * part if mode["oscillating"] else part
 
 
 def participation(shape, weights):
@@ -111,7 +116,8 @@ def modal_damping(t, q, weights=None, order=None, max_frequency=math.inf, labels
     w = np.ones(channels) if weights is None else np.asarray(weights, dtype=float)
     labels = labels or [str(c + 1) for c in range(channels)]
     order = order or 2 * channels + 2  # a pole pair per structural mode, and a drift
-    nominal = modes_of(t, q, order, w, max_frequency)
+    fit = fit_poles(t, q, order, w)
+    nominal = modes_of(t, q, order, w, max_frequency, fit)
     n = len(t)
     variants = [(slice(n // 4, n), order), (slice(0, 3 * n // 4), order),
                 (slice(0, n), order + 4), (slice(n // 4, n), order + 4)]
@@ -121,8 +127,8 @@ def modal_damping(t, q, weights=None, order=None, max_frequency=math.inf, labels
         share = participation(mode["shape"], w)
         dominant = int(np.argmax(share))
         zetas = [mode["zeta"]]
-        for fit in refits:
-            same = match(mode, fit)
+        for refit in refits:
+            same = match(mode, refit)
             if same is not None:
                 zetas.append(same["zeta"])
         low, high = min(zetas), max(zetas)
@@ -132,17 +138,26 @@ def modal_damping(t, q, weights=None, order=None, max_frequency=math.inf, labels
                  "shape": [[float(x.real), float(x.imag)] for x in mode["shape"]],
                  "cycles": mode["frequency"] * (t[-1] - t[0]), "log_decrement_zeta": None,
                  "estimators_disagree": False}
-        # The second estimator: the peaks of the channel this mode dominates, the other modes'
-        # fitted parts taken out of it.
+        # Two more estimators on the channel this mode dominates: a pencil of that channel alone
+        # (its own poles) and the log decrement of its peaks with the fit's other poles (modes,
+        # transients, drifts) taken out — without the drifts, a decaying offset made the AGARD
+        # decrements 20-35 % steeper than the pencil. Each is compared with the band beyond its
+        # own uncertainty: the decrement's is the standard error of its peak pairs.
+        width = max(high - low, 1e-3)
+        alone = modes_of(t, q[:, dominant:dominant + 1] * w[dominant], order, None, max_frequency)
+        near = [c for c in alone if abs(c["frequency"] / mode["frequency"] - 1) < 0.05]
+        single = min(near, key=lambda c: abs(c["frequency"] - mode["frequency"])) if near else None
+        if single is not None:
+            entry["single_channel_zeta"] = single["zeta"]
+            entry["estimators_disagree"] |= bool(max(low - single["zeta"], single["zeta"] - high) > width)
         channel_energy = sum(abs(p["shape"][dominant]) ** 2 for p in nominal)
         if abs(mode["shape"][dominant]) ** 2 >= CLEAN * channel_energy:
-            rest = q[:, dominant] - sum(contribution(p, dominant, t) for p in nominal if p is not mode)
-            ld, _, _, peaks = log_decrement(t, rest, centre=False, interpolate=True)
+            rest = q[:, dominant] - sum(contribution(p, dominant, t) for p in fit if p is not mode)
+            ld, spread, _, peaks = log_decrement(t, rest, centre=False, interpolate=True)
             if not math.isnan(ld):
-                entry["log_decrement_zeta"] = ld
-                width = high - low
-                outside = max(low - ld, ld - high, 0.0)
-                entry["estimators_disagree"] = bool(outside > max(width, 1e-3))
+                error = spread / math.sqrt(max(peaks - 2, 1))
+                entry.update(log_decrement_zeta=ld, log_decrement_error=error)
+                entry["estimators_disagree"] |= bool(max(low - ld, ld - high) > max(width, 2 * error))
         result.append(entry)
     result.sort(key=lambda m: m["zeta"])
     return result

@@ -24,6 +24,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -149,6 +150,31 @@ def plot_boundary(rows, path):
     fig.savefig(path, dpi=120)
 
 
+def keep(workdir, target, machs, structure):
+    """What a result can be re-analysed from, copied to `target` (e.g. results/): per Mach number
+    the search's results.json and flutter.json, and per run its damping inputs (the modal
+    history), run-summary.json and the command that ran it; the boundary table and the plots."""
+    history = "modal-history.csv" if structure == "plate" else "history.csv"
+    for mach in machs:
+        source = os.path.join(workdir, f"M{mach:.3f}")
+        folder = os.path.join(target, f"M{mach:.3f}")
+        os.makedirs(folder, exist_ok=True)
+        for name in ("results.json", "flutter.json", "vg-vf.png", "tip-response.png", "steady-cp.png"):
+            if os.path.exists(os.path.join(source, name)):
+                shutil.copy(os.path.join(source, name), folder)
+        for run in sorted(os.listdir(source)):
+            if not run.startswith("V"):
+                continue
+            out = os.path.join(folder, run)
+            os.makedirs(out, exist_ok=True)
+            for name in (os.path.join("structure-output", history), "run-summary.json", "runner.log"):
+                path = os.path.join(source, run, name)
+                if os.path.exists(path):
+                    shutil.copy(path, out)
+    for name in ("boundary.csv", "flutter-boundary.png", "result.json"):
+        shutil.copy(os.path.join(workdir, name), target)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--mach", type=float, nargs="+", default=[0.499],
@@ -168,6 +194,8 @@ def main():
     p.add_argument("--max-duration", type=float, default=0.6, help="longest record, s")
     p.add_argument("--after", type=float, default=0.02, help="s skipped before the damping fit (the pulse)")
     p.add_argument("--extra", default="", help="more agard_case.py options, e.g. '--dt 0.001'")
+    p.add_argument("--keep", metavar="DIR", help="copy the searches' results and every run's damping inputs "
+                                                 "there (e.g. results/quick-plate), so a result can be re-analysed")
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
     p.add_argument("--mesh-dir", default=os.path.join(HERE, "mesh"), help="where the flow mesh is (made if missing)")
     args = p.parse_args()
@@ -221,6 +249,9 @@ def main():
     plot_boundary(rows, os.path.join(workdir, "flutter-boundary.png"))
     with open(os.path.join(workdir, "result.json"), "w") as f:
         json.dump({"rows": rows, "minutes": minutes, "mesh": args.mesh, "structure": args.structure}, f, indent=1)
+    if args.keep:
+        keep(workdir, os.path.abspath(args.keep), args.mach, args.structure)
+        print(f"agard: results and damping inputs kept in {args.keep}")
     print(f"agard: {workdir}/boundary.csv, flutter-boundary.png; per Mach number M*/vg-vf.png, tip-response.png, "
           f"steady-cp.png")
 

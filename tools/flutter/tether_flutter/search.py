@@ -119,6 +119,10 @@ class Search:
                                    f"see {folder}/runner.log") from None
         result.update({"vstar": vstar, "duration": duration, "folder": folder,
                        "seconds": time.time() - started})
+        summary = os.path.join(folder, "run-summary.json")  # a runner may say what the run did
+        if os.path.exists(summary):
+            with open(summary) as f:
+                result["run_summary"] = json.load(f)
         return key, result
 
     def analyse(self, folder):
@@ -171,6 +175,10 @@ class Search:
             flag = "  (estimators disagree)" if r.get("estimators_disagree") else ""
             band = r.get("zeta_band", [r["zeta"]] * 2)
             others = "".join(f"; {m['frequency']:.1f} Hz {m['zeta']:+.4f}" for m in r.get("modes", [])[1:4])
+            run = r.get("run_summary", {})
+            if run.get("unconverged_flow_steps") or run.get("newton_fallbacks"):
+                flag += (f"  (flow: {run.get('unconverged_flow_steps', 0)} unconverged steps, "
+                         f"{run.get('newton_fallbacks', 0)} warm starts dropped)")
             print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} [{band[0]:+.5f}, {band[1]:+.5f}] of mode "
                   f"{r.get('mode', '?')}, f {r['frequency']:.2f} Hz{others}; {r['cycles']:.1f} cycles, "
                   f"{r['seconds']:.0f} s{flag}", flush=True)
@@ -379,6 +387,10 @@ class Search:
                 "crossings": sorted(seen, key=lambda c: c["vstar"]), "runs": len(self.results),
                 "estimators_disagree_at": disagree,
                 "fewest_cycles": min(r["cycles"] for r in (lo, hi)),
+                "unconverged_flow_steps": sum(r.get("run_summary", {}).get("unconverged_flow_steps", 0)
+                                              for r in self.results.values()),
+                "newton_fallbacks": sum(r.get("run_summary", {}).get("newton_fallbacks", 0)
+                                        for r in self.results.values()),
                 "minutes": (time.time() - self.started) / 60}
 
     def cheap_estimate(self):

@@ -17,6 +17,7 @@ Sizes: quick (wall elements 10 mm, ~17k nodes) and fine (5 mm).
 import argparse
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -93,6 +94,15 @@ def geo(wall, far):
         "Mesh.Algorithm = 6; Mesh.Algorithm3D = 1; Mesh.MshFileVersion = 4.1;",
     ]
     return "\n".join(out) + "\n"
+
+
+def fresh_workdir_with_mesh(workdir, size):
+    """An emptied `workdir` holding a new mesh of `size` (the ctest checks start so): its path."""
+    shutil.rmtree(workdir, ignore_errors=True)
+    os.makedirs(workdir)
+    subprocess.run([sys.executable, os.path.abspath(__file__), "--size", size, "--out", workdir],
+                   check=True, timeout=120, stdout=subprocess.DEVNULL)
+    return os.path.join(workdir, f"agard-{size}.msh")
 
 
 def main():

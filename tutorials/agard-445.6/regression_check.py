@@ -18,12 +18,13 @@ update REFERENCE_VSTAR with the new search's value.
 import argparse
 import concurrent.futures
 import os
-import shutil
 import subprocess
 import sys
 
 from tether_flutter import tracking
 from tether_flutter.analysis import analyse
+
+from make_mesh import fresh_workdir_with_mesh
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REFERENCE_VSTAR = 0.4465  # regression reference: the coarse-mesh search of 2026-12-18 (README, "Regression check")
@@ -47,11 +48,7 @@ def main():
     p.add_argument("--build", required=True)
     p.add_argument("--workdir", required=True)
     args = p.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
-    subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "--size", "coarse", "--out", args.workdir],
-                   check=True, timeout=120, stdout=subprocess.DEVNULL)
-    mesh = os.path.join(args.workdir, "agard-coarse.msh")
+    mesh = fresh_workdir_with_mesh(args.workdir, "coarse")
     low, high = REFERENCE_VSTAR * (1 - BAND), REFERENCE_VSTAR * (1 + BAND)
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
         below, above = pool.map(lambda v: run(os.path.abspath(args.build), args.workdir, mesh, v), (low, high))

@@ -11,9 +11,10 @@ import argparse
 import csv
 import math
 import os
-import shutil
 import subprocess
 import sys
+
+from make_mesh import fresh_workdir_with_mesh
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -23,11 +24,7 @@ def main():
     p.add_argument("--build", required=True)
     p.add_argument("--workdir", required=True)
     args = p.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
-    subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "--size", "smoke", "--out", args.workdir],
-                   check=True, timeout=120)
-    mesh = os.path.join(args.workdir, "agard-smoke.msh")
+    mesh = fresh_workdir_with_mesh(args.workdir, "smoke")
     failures = []
     ccx = os.path.join(args.workdir, "calculix")
     plate = os.path.join(ccx, "plate-quads.bdf")

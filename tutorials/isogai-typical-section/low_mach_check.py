@@ -14,7 +14,6 @@ take it to tens of degrees. Short records: 3 forced cycles at +-0.25 deg, 3 free
 
     low_mach_check.py --build BUILD_DIR --workdir DIR
 """
-import os
 
 import sign_check
 

@@ -86,6 +86,11 @@ class Search:
         done = [r for r in self.results.values() if r.get("frequency", 0) > 0]
         nearest = min(done, key=lambda r: abs(r["vstar"] - vstar)) if done else None
         frequency = nearest.get("record_frequency", nearest["frequency"]) if nearest else self.args.frequency
+        if nearest and vstar < min(r["vstar"] for r in done):
+            # below every run so far the modes are slower than any measured yet (bending-torsion
+            # branches spread apart as V* falls): no faster than the first guess (AGARD M 0.678:
+            # two runs stepping down from 19.6 Hz records held 3.2-3.6 cycles and ran again)
+            frequency = min(frequency, self.args.frequency)
         seconds = self.args.after + self.args.cycles * 1.05 / frequency
         return min(self.args.max_duration, math.ceil(seconds * 100 - 1e-9) / 100)
 

@@ -233,6 +233,11 @@ def main():
         print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; quasi-steady V* {cheap:.4f})", flush=True)
         summary = search(args, mach, mesh, start, frequency, extra, os.path.join(workdir, f"M{mach:.3f}"))
         rows.append(row_of(mach, summary, time.time() - started))
+        left = len(args.mach) - len(rows)
+        if left:
+            spent = (time.time() - begin) / 60
+            print(f"agard: M {mach:g} done ({rows[-1]['minutes']:.1f} min); {left} Mach number(s) to go, "
+                  f"~{spent / len(rows) * left:.0f} min more at this pace", flush=True)
         previous = (cheap, summary["flutter_vstar"], mach)
         plots = subprocess.run([sys.executable, os.path.join(HERE, "plot_agard.py"),
                                 os.path.join(workdir, f"M{mach:.3f}"), "--mach", str(mach), "--structure",

@@ -171,8 +171,11 @@ class Search:
         todo = [v for v in values if v not in known]
         if todo:
             elapsed = time.time() - self.started
+            timed = [r["seconds"] for r in self.results.values() if r.get("seconds", 0) > 1]
+            eta = (f", this round ~{math.ceil(len(todo) / self.args.jobs) * sum(timed) / len(timed) / 60:.1f} min"
+                   if timed else "")
             print(f"  running V* {', '.join(f'{v:.4f}' for v in todo)} ({min(len(todo), self.args.jobs)} at a "
-                  f"time; {len(self.results)} runs so far, {elapsed / 60:.1f} min)", flush=True)
+                  f"time; {len(self.results)} runs so far, {elapsed / 60:.1f} min{eta})", flush=True)
         with concurrent.futures.ThreadPoolExecutor(max_workers=self.args.jobs) as pool:
             done = list(pool.map(lambda v: self.long_enough(*self.run_one(v)), values))
         for key, r in done:

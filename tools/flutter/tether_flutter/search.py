@@ -86,11 +86,19 @@ class Search:
         done = [r for r in self.results.values() if r.get("frequency", 0) > 0]
         nearest = min(done, key=lambda r: abs(r["vstar"] - vstar)) if done else None
         frequency = nearest.get("record_frequency", nearest["frequency"]) if nearest else self.args.frequency
-        if nearest and vstar < min(r["vstar"] for r in done):
-            # below every run so far the modes are slower than any measured yet (bending-torsion
-            # branches spread apart as V* falls): no faster than the first guess (AGARD M 0.678:
-            # two runs stepping down from 19.6 Hz records held 3.2-3.6 cycles and ran again)
+        lowest = sorted(done, key=lambda r: r["vstar"])[:2]
+        if nearest and vstar < lowest[0]["vstar"]:
+            # Below every run so far the slowest mode is slower than any measured yet (the bending
+            # branch falls towards its wind-off frequency as V* falls): its frequency continued
+            # along the line through the two lowest runs, and never above the first guess (AGARD
+            # M 0.678 and 0.954: runs stepping down from 19.6 and 15.2 Hz records held 3.2-3.9
+            # cycles of 13-16.6 Hz modes and ran again).
             frequency = min(frequency, self.args.frequency)
+            if len(lowest) == 2 and lowest[1]["vstar"] > lowest[0]["vstar"]:
+                fa, fb = (r.get("record_frequency", r["frequency"]) for r in lowest)
+                slope = (fb - fa) / (lowest[1]["vstar"] - lowest[0]["vstar"])
+                if slope > 0:
+                    frequency = min(frequency, max(fa + slope * (vstar - lowest[0]["vstar"]), 0.5 * fa))
         seconds = self.args.after + self.args.cycles * 1.05 / frequency
         return min(self.args.max_duration, math.ceil(seconds * 100 - 1e-9) / 100)
 

@@ -231,7 +231,11 @@ def main():
         how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
                else "the quasi-steady vortex-lattice estimate")
         print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; quasi-steady V* {cheap:.4f})", flush=True)
-        summary = search(args, mach, mesh, start, frequency, extra, os.path.join(workdir, f"M{mach:.3f}"))
+        # the previous Mach number's flutter frequency, less 5 %, where it is lower than the first
+        # guess: into the dip the flutter mode slows (M 0.960's first run, sized for 15.3 Hz, held
+        # 3.9 cycles of a 14.2 Hz mode and ran again)
+        guess = min(frequency, 0.95 * rows[-1]["frequency_hz"]) if rows else frequency
+        summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
         rows.append(row_of(mach, summary, time.time() - started))
         left = len(args.mach) - len(rows)
         if left:

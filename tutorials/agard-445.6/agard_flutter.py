@@ -226,10 +226,13 @@ def main():
     rows, previous = [], None
     for mach in args.mach:
         started = time.time()
-        cheap = quasi_steady.estimate(mach, modes)["vstar"]
-        start = previous[1] * cheap / previous[0] if previous else cheap
+        # The vortex lattice (Prandtl-Glauert-Goethert) is subsonic only: above M 1 the estimate at
+        # M 0.5 stands in as the wing's scale of V*, and the ratio is taken as 1.
+        cheap = quasi_steady.estimate(mach if mach < 1 else 0.5, modes)["vstar"]
+        ratio = cheap / previous[0] if previous and mach < 1 else 1.0
+        start = previous[1] * ratio if previous else cheap
         how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
-               else "the quasi-steady vortex-lattice estimate")
+               else "the quasi-steady vortex-lattice estimate" + (" at M 0.5 (subsonic only)" if mach >= 1 else ""))
         print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; quasi-steady V* {cheap:.4f})", flush=True)
         # the previous Mach number's flutter frequency, less 5 %, where it is lower than the first
         # guess: into the dip the flutter mode slows (M 0.960's first run, sized for 15.3 Hz, held

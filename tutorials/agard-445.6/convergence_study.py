@@ -92,8 +92,11 @@ def main():
                      "mode": mode["structural_mode"] if mode else "not found", "seconds": seconds,
                      "unconverged_flow_steps": summary.get("unconverged_flow_steps", ""),
                      "newton_fallbacks": summary.get("newton_fallbacks", "")})
-        print(f"{name:>16}: zeta {rows[-1]['zeta']!s:>22} [{rows[-1]['zeta_low']!s:.8}, {rows[-1]['zeta_high']!s:.8}] "
-              f"{rows[-1]['frequency_hz']!s:.6} Hz ({rows[-1]['mode']}), {seconds:.0f} s")
+        if mode:
+            print(f"{name:>18}: zeta {mode['zeta']:+.5f} [{mode['zeta_band'][0]:+.5f}, {mode['zeta_band'][1]:+.5f}] "
+                  f"at {mode['frequency']:.3f} Hz ({mode['structural_mode']}), {seconds:.0f} s")
+        else:
+            print(f"{name:>18}: the base run's mode not found, {seconds:.0f} s")
     os.makedirs(os.path.dirname(os.path.abspath(args.csv)), exist_ok=True)
     with open(args.csv, "w", newline="") as f:
         f.write(f"# convergence_study.py --mach {args.mach} --vstar {args.vstar} --duration {args.duration} "

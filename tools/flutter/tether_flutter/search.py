@@ -192,7 +192,7 @@ class Search:
             band = r.get("zeta_band", [r["zeta"]] * 2)
             others = "".join(f"; {m['frequency']:.1f} Hz {m['zeta']:+.4f}" for m in r.get("modes", [])[1:4])
             run = r.get("run_summary", {})
-            if run.get("unconverged_flow_steps") or run.get("newton_fallbacks"):
+            if run.get("unconverged_flow_steps"):  # a dropped warm start alone is harmless: a cold step follows
                 flag += (f"  (flow: {run.get('unconverged_flow_steps', 0)} unconverged steps, "
                          f"{run.get('newton_fallbacks', 0)} warm starts dropped)")
             print(f"  V* {r['vstar']:.4f}: zeta {r['zeta']:+.5f} [{band[0]:+.5f}, {band[1]:+.5f}] of mode "

@@ -22,8 +22,9 @@ import subprocess
 import sys
 import time
 
-from tether_flutter.analysis import analyse
+from tether_flutter.analysis import analyse_modal_history
 from tether_flutter.modal import match
+from tether_flutter.tracking import shape_of
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -73,23 +74,22 @@ def main():
     variants = [v.split("=", 1) for v in args.variant]
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         folders = list(pool.map(lambda v: run(args, *v), variants))
-    options = argparse.Namespace(modal="q*", after=args.after, time_column="time", max_frequency=None)
-    analyses = [analyse(os.path.join(f, "structure-output", "modal-history.csv"), options) for f in folders]
+    analyses = [analyse_modal_history(os.path.join(f, "structure-output", "modal-history.csv"), args.after)
+                for f in folders]
     base = analyses[0]["modes"][0]  # the base run's least damped mode: the one followed
     rows = []
     for (name, extra), folder, result in zip(variants, folders, analyses):
-        mode = match(dict(base, shape=[complex(*x) for x in base["shape"]]),
-                     [dict(m, shape=[complex(*x) for x in m["shape"]]) for m in result["modes"]])
+        mode = match(dict(base, shape=shape_of(base)), [dict(m, shape=shape_of(m)) for m in result["modes"]])
         with open(os.path.join(folder, "done")) as f:
             seconds = float(f.read() or 0)
         summary = {}
         if os.path.exists(os.path.join(folder, "run-summary.json")):
             with open(os.path.join(folder, "run-summary.json")) as f:
                 summary = json.load(f)
-        rows.append({"variant": name, "options": extra.strip(),
-                     "zeta": mode["zeta"] if mode else "", "zeta_low": mode["zeta_band"][0] if mode else "",
-                     "zeta_high": mode["zeta_band"][1] if mode else "", "frequency_hz": mode["frequency"] if mode else "",
-                     "mode": mode["structural_mode"] if mode else "not found", "seconds": seconds,
+        damping = ({"zeta": mode["zeta"], "zeta_low": mode["zeta_band"][0], "zeta_high": mode["zeta_band"][1],
+                    "frequency_hz": mode["frequency"], "mode": mode["structural_mode"]} if mode else
+                   {"zeta": "", "zeta_low": "", "zeta_high": "", "frequency_hz": "", "mode": "not found"})
+        rows.append({"variant": name, "options": extra.strip(), **damping, "seconds": seconds,
                      "unconverged_flow_steps": summary.get("unconverged_flow_steps", ""),
                      "newton_fallbacks": summary.get("newton_fallbacks", "")})
         if mode:

@@ -22,7 +22,7 @@ import subprocess
 import sys
 
 from tether_flutter import tracking
-from tether_flutter.analysis import analyse
+from tether_flutter.analysis import analyse_modal_history
 
 from make_mesh import fresh_workdir_with_mesh
 
@@ -39,8 +39,7 @@ def run(build, workdir, mesh, vstar):
     done = subprocess.run(command, capture_output=True, text=True, timeout=300)
     if done.returncode != 0:
         raise RuntimeError(f"V* {vstar}: exit {done.returncode}\n{done.stdout[-3000:]}{done.stderr[-2000:]}")
-    options = argparse.Namespace(modal="q*", after=0.02, time_column="time", max_frequency=None)
-    return analyse(os.path.join(out, "structure-output", "modal-history.csv"), options)
+    return analyse_modal_history(os.path.join(out, "structure-output", "modal-history.csv"), after=0.02)
 
 
 def main():

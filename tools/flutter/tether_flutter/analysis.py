@@ -4,6 +4,7 @@ Two kinds of history: modal coordinates (columns q1..qN, with '# frequencies_hz:
 '# generalized_masses:' comment lines, as structure-plate's modal-history.csv and
 structure-modal's history.csv have them) are analysed mode by mode (modal.py); a single column
 (a section's alpha, a tip's w) by the two single-signal estimators (damping.py)."""
+import argparse
 import math
 
 import numpy as np
@@ -27,23 +28,23 @@ def comment_values(path, key):
 
 
 def modal_weights(path, channels):
-    """omega_j sqrt(M_j): with them |weight q| is the square root of each mode's energy (x2)."""
+    """(weights, labels, frequencies) from the history's comment lines, or Nones. The weights are
+    omega_j sqrt(M_j): with them |weight q| is the square root of each mode's energy (x2); the
+    columns q1..qN are the modes the comment lines list, in their order."""
     frequencies = comment_values(path, "frequencies_hz")
     if not frequencies:
-        return None, None
+        return None, None, None
     masses = comment_values(path, "generalized_masses") or [1.0] * len(frequencies)
-    names = [c[1:] for c in channels]  # q3 -> 3: the mode numbers of the file
-    index = list(range(len(channels)))
-    weights = np.array([2 * math.pi * frequencies[i] * math.sqrt(masses[i]) for i in index])
-    return weights, [f"{n} ({frequencies[i]:.1f} Hz wind-off)" for n, i in zip(names, index)]
+    weights = np.array([2 * math.pi * f * math.sqrt(m) for f, m in zip(frequencies, masses)][:len(channels)])
+    labels = [f"{c[1:]} ({f:.1f} Hz wind-off)" for c, f in zip(channels, frequencies)]
+    return weights, labels, frequencies
 
 
 def analyse(path, options):
     """The run's result: zeta, zeta_band, frequency, mode, cycles, estimators_disagree, modes."""
     if getattr(options, "modal", None):
         t, q, channels = read_columns(path, [options.modal], options.after, options.time_column)
-        weights, labels = modal_weights(path, channels)
-        frequencies = comment_values(path, "frequencies_hz")
+        weights, labels, frequencies = modal_weights(path, channels)
         limit = options.max_frequency or (1.5 * max(frequencies) if frequencies else math.inf)
         modes = modal_damping(t, q, weights, max_frequency=limit, labels=labels or channels)
         if not modes:
@@ -65,5 +66,10 @@ def analyse(path, options):
     r = damping(t, x, getattr(options, "pencil_modes", 4))
     band = sorted([r["zeta"], r["log_decrement_zeta"]]) if not math.isnan(r["log_decrement_zeta"]) else [r["zeta"]] * 2
     r.update({"zeta_band": band, "mode": options.column, "cycles": r["frequency"] * (t[-1] - t[0]),
-              "estimators_disagree": False})
+              "record_frequency": r["frequency"], "estimators_disagree": False})
     return r
+
+
+def analyse_modal_history(path, after=0.0, time_column="time", columns="q*"):
+    """analyse() of a modal history (columns q1..qN) with the default pole limit."""
+    return analyse(path, argparse.Namespace(modal=columns, after=after, time_column=time_column, max_frequency=None))

@@ -122,7 +122,7 @@ def modal_damping(t, q, weights=None, order=None, max_frequency=math.inf, labels
     variants = [(slice(n // 4, n), order), (slice(0, 3 * n // 4), order),
                 (slice(0, n), order + 4), (slice(n // 4, n), order + 4)]
     refits = [modes_of(t[s], q[s], o, w, max_frequency) for s, o in variants]
-    result = []
+    result, alone_fits = [], {}
     for mode in nominal:
         share = participation(mode["shape"], w)
         dominant = int(np.argmax(share))
@@ -144,7 +144,9 @@ def modal_damping(t, q, weights=None, order=None, max_frequency=math.inf, labels
         # decrements 20-35 % steeper than the pencil. Each is compared with the band beyond its
         # own uncertainty: the decrement's is the standard error of its peak pairs.
         width = max(high - low, 1e-3)
-        alone = modes_of(t, q[:, dominant:dominant + 1] * w[dominant], order, None, max_frequency)
+        if dominant not in alone_fits:  # modes sharing a dominant channel share its fit
+            alone_fits[dominant] = modes_of(t, q[:, dominant:dominant + 1] * w[dominant], order, None, max_frequency)
+        alone = alone_fits[dominant]
         near = [c for c in alone if abs(c["frequency"] / mode["frequency"] - 1) < 0.05]
         single = min(near, key=lambda c: abs(c["frequency"] - mode["frequency"])) if near else None
         if single is not None:

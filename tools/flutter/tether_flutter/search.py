@@ -85,7 +85,7 @@ class Search:
             return None
         done = [r for r in self.results.values() if r.get("frequency", 0) > 0]
         nearest = min(done, key=lambda r: abs(r["vstar"] - vstar)) if done else None
-        frequency = nearest.get("record_frequency", nearest["frequency"]) if nearest else self.args.frequency
+        frequency = nearest["record_frequency"] if nearest else self.args.frequency
         lowest = sorted(done, key=lambda r: r["vstar"])[:2]
         if nearest and vstar < lowest[0]["vstar"]:
             # Below every run so far the slowest mode is slower than any measured yet (the bending
@@ -95,7 +95,7 @@ class Search:
             # cycles of 13-16.6 Hz modes and ran again).
             frequency = min(frequency, self.args.frequency)
             if len(lowest) == 2 and lowest[1]["vstar"] > lowest[0]["vstar"]:
-                fa, fb = (r.get("record_frequency", r["frequency"]) for r in lowest)
+                fa, fb = (r["record_frequency"] for r in lowest)
                 slope = (fb - fa) / (lowest[1]["vstar"] - lowest[0]["vstar"])
                 if slope > 0:
                     frequency = min(frequency, max(fa + slope * (vstar - lowest[0]["vstar"]), 0.5 * fa))
@@ -164,7 +164,7 @@ class Search:
         """The same V* again with a longer record if the measured mode had too few cycles."""
         if not self.uses_duration() or r.get("runaway") or r["cycles"] >= self.args.cycles - 0.05:
             return key, r
-        slowest = r.get("record_frequency", r["frequency"])
+        slowest = r["record_frequency"]
         longer = math.ceil((self.args.after + self.args.cycles * 1.05 / slowest) * 100) / 100
         if longer <= r["duration"] or longer > self.args.max_duration:
             return key, r
@@ -189,7 +189,7 @@ class Search:
         for key, r in done:
             self.results[key] = r
             flag = "  (estimators disagree)" if r.get("estimators_disagree") else ""
-            band = r.get("zeta_band", [r["zeta"]] * 2)
+            band = r["zeta_band"]
             others = "".join(f"; {m['frequency']:.1f} Hz {m['zeta']:+.4f}" for m in r.get("modes", [])[1:4])
             run = r.get("run_summary", {})
             if run.get("unconverged_flow_steps"):  # a dropped warm start alone is harmless: a cold step follows
@@ -259,18 +259,20 @@ class Search:
         high = min(predicted * (1 + SPREAD), reach)
         return self.spaced(low, high)
 
+    def steps_from(self, v):
+        """`jobs` factor steps up from v."""
+        return [v * self.args.factor ** k for k in range(self.args.jobs)]
+
     def first_batch(self):
         if self.args.start:
-            return [self.args.start * self.args.factor ** k for k in range(self.args.jobs)]
+            return self.steps_from(self.args.start)
         if self.args.estimate:
-            e = self.args.estimate
-            return self.spaced(e * (1 - SPREAD), e * (1 + SPREAD)) if self.args.jobs > 1 else [e]
-        low = self.args.envelope[0]
-        return [low * self.args.factor ** k for k in range(self.args.jobs)]
+            return self.spaced(self.args.estimate * (1 - SPREAD), self.args.estimate * (1 + SPREAD))
+        return self.steps_from(self.args.envelope[0])
 
     def hump_probe(self, below):
-        """A V* where the least damped mode's damping, falling and recovering between scan points
-        below `below`, may dip under zero, or None. A dip is probed at the minimum of the parabola
+        """Runs around a V* where the least damped mode's damping, falling and recovering between
+        scan points below `below`, may dip under zero, or None. A dip is probed at the minimum of the parabola
         through the three neighbours when that parabola goes below zero, or when the middle point
         holds less than half its neighbours' damping: three coarse points see a narrow dip only as
         a shallow one (PROBES at most, never twice at the same place)."""
@@ -290,7 +292,9 @@ class Search:
             if dips and a["vstar"] < vmin < c["vstar"] and \
                     all(abs(r["vstar"] / vmin - 1) > self.args.tolerance for r in points):
                 self.probes += 1
-                return vmin
+                print(f"  the damping dips between scan points below V* {c['vstar']:.4f}: probing V* {vmin:.4f}",
+                      flush=True)
+                return self.spaced(vmin * (1 - SPREAD / 3), vmin * (1 + SPREAD / 3))
         return None
 
     def bracket(self):
@@ -302,24 +306,17 @@ class Search:
                 self.evaluate(batch)
             found = self.existing_bracket()
             if found:
-                probe = self.hump_probe(found[0]["vstar"])
-                if probe is None:
+                batch = self.hump_probe(found[0]["vstar"])
+                if batch is None:
                     return found
-                print(f"  the damping dips between scan points below V* {found[0]['vstar']:.4f}: "
-                      f"probing V* {probe:.4f}", flush=True)
-                batch = self.spaced(probe * (1 - SPREAD / 3), probe * (1 + SPREAD / 3))
                 continue
             if not any(r["zeta"] > 0 for r in self.results.values()):
                 v = min(r["vstar"] for r in self.results.values()) / self.args.factor ** self.args.jobs
                 if v < self.args.envelope[0] / self.args.factor ** 4:
                     raise RuntimeError(f"no damped response found down to V* {v:.4g}")
-                batch = [v * self.args.factor ** k for k in range(self.args.jobs)]
+                batch = self.steps_from(v)
                 continue
-            probe = self.hump_probe(math.inf)
-            if probe:
-                print(f"  the damping dips between scan points: probing V* {probe:.4f}", flush=True)
-            batch = (self.spaced(probe * (1 - SPREAD / 3), probe * (1 + SPREAD / 3)) if probe
-                     else self.next_scan())
+            batch = self.hump_probe(math.inf) or self.next_scan()
             if batch[0] > high:
                 raise RuntimeError(f"no flutter found up to V* {high:g} (--envelope)")
 

@@ -8,7 +8,7 @@ experiment's flutter point at M 0.499). At a given Mach number the run keeps the
 speed U and varies the density, as the tunnel did: rho = m (V* b_s omega_alpha / U)^2 / V_cone,
 the speed of sound a = U / M, the static pressure p = rho a^2 / gamma (air, gamma 1.4).
 
-Test speeds U at each Mach number: AGARD-R-765 as collected in shared/reference/agard-445.6 for
+Test speeds U at each Mach number: Yates, AGARD-R-765 (weakened model 3 in air), for
 M 0.499-0.960. The references available here give no speed at M 1.072 and 1.141: there the speed
 of sound is taken as 335 m/s (so U = 335 M), an assumption, marked as such wherever it is used.
 The experiment's flutter points are given at M 0.499 only (the comparison elsewhere is made

@@ -6,7 +6,7 @@ into a folder, runs it, and leaves the section's history (section.csv: t, h, alp
 
     isogai_case.py --mach 0.825 --vstar 0.68 --out runs/M0.825-V0.680 [options]
 
-Dimensions (../../../shared/reference/isogai/README.md, "what varies when V* varies"): the
+Dimensions (docs/reference/isogai-case-a.md, "what varies when V* varies"): the
 structure is fixed (b = 0.5 m, omega_h = omega_alpha = 100 rad/s, mu = 60, rho = 1 kg/m^3), the
 flow's Mach number is fixed, and the free-stream speed follows the speed index,
 U = V* b omega_alpha sqrt(mu); the free-stream pressure then follows from c = U / M.

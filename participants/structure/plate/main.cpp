@@ -47,7 +47,7 @@ const std::map<std::string, std::string>& plateKeys() {
       {"load.shape", "constant"}, // over load.duration: constant or half-sine
       {"monitor.grid", "0"},
       {"monitor.w_grids", "-"}, // more GRIDs whose w (z displacement) goes to history.csv
-      {"monitor.modes", "0"},   // transient: the response in this many wind-off modes, modal-history.csv
+      {"monitor.modes", "0"},   // transient: the response in N wind-off modes (modal-history.csv)
       {"coupling.config", "none"},
       {"coupling.participant", "Structure"},
       {"coupling.mesh", "Structure-Mesh"},

@@ -1,7 +1,7 @@
 // The coupling adapter of the typical section. One interface vertex at the elastic axis,
 // (x_ea, 0) in 2D or (x_ea, 0, 0) in 3D, carrying the rigid-body motion of the section; a
 // node-to-element mapping (or nearest-neighbour) ties the fluid's wall to it. Signs
-// (../shared/reference/CONVENTIONS.md, 2D frame x aft from the leading edge, y up):
+// (docs/reference/conventions.md, 2D frame x aft from the leading edge, y up):
 //   written: Displacement = (0, -h[, 0])      h positive down       -> Displacement_y = -h
 //            Rotation_z   = -alpha            alpha positive nose-up -> a +z rotation is nose-down
 //   read:    L    =  Force_y   / span         lift positive up

@@ -1,6 +1,6 @@
 // The AGARD 445.6 plate model (make-agard-plate) against the FE frequencies distributed with
 // the Yates mode shapes (9.5992, 38.1650, 48.3482, 91.5448 Hz) and against the shapes (MAC), with
-// the published material sets unchanged (../shared/reference/agard-445.6/README.md).
+// the published material sets unchanged (participants/structure/data/agard-445.6/README.md).
 #include <cstdio>
 #include <tuple>
 

@@ -1,6 +1,6 @@
 // Plate element verification: membrane and bending patch tests (exact), rigid-body modes,
 // NAFEMS FV16 free vibration and square plates under pressure (reference values in
-// participants/structure/README.md, from ../shared/reference/plates/README.md).
+// participants/structure/README.md, from docs/reference/plates.md).
 #include <cmath>
 #include <cstdio>
 #include <numbers>

@@ -37,7 +37,7 @@ using Point2 = std::array<double, 2>;
 /// Airfoil coordinates from a .dat file, returned in Selig order (TE -> upper -> LE -> lower ->
 /// TE). Detects the layout: Lednicer (a "NU NL" counts line, then upper and lower surfaces each
 /// from LE to TE), Selig (one loop TE -> upper -> LE -> lower -> TE), or a symmetric half table
-/// (one surface from LE to TE, y >= 0, lower = -upper, as in /work/shared/reference/airfoils).
+/// (one surface from LE to TE, y >= 0, lower = -upper, as in participants/flow/data/airfoils).
 /// Lines starting with '#' and a leading name line are skipped.
 std::vector<Point2> readAirfoil(const std::string& path);
 std::vector<Point2> parseAirfoil(std::istream& in, const std::string& name);

@@ -1,6 +1,6 @@
 #pragma once
 // The 2-DOF typical wing section (thesis §2.2.1, eqs. 2.4-2.12; Isogai's case A in
-// ../shared/reference/isogai/README.md) as a SecondOrderSystem for q = (h, alpha):
+// docs/reference/isogai-case-a.md) as a SecondOrderSystem for q = (h, alpha):
 //   m h''       + S_alpha alpha'' + B_h h'         + K_h h         = -L
 //   S_alpha h'' + I_alpha alpha'' + B_alpha alpha' + K_alpha alpha = M_ea
 // with the thesis' signs: h plunge of the elastic axis positive DOWN, alpha pitch about the elastic

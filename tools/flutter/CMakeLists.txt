@@ -10,3 +10,4 @@ tether_flutter_check(modal_damping test_modal.py 60)        # every mode of moda
 tether_flutter_check(search test_search.py 600)             # the search on responses of known damping
 tether_flutter_check(theodorsen test_theodorsen.py 60)      # linear incompressible flutter, textbook case
 tether_flutter_check(possio test_possio.py 120)             # compressible linear flutter (Possio's kernel)
+tether_flutter_check(doublet_lattice test_doublet_lattice.py 120) # unsteady lattice vs 2D theory

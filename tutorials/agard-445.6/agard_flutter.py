@@ -6,9 +6,9 @@
 
 Per Mach number (experiment.py: the test speed; the density sets V*):
 1. the flow mesh (make_mesh.py, Gmsh) unless it is there; the plate's wind-off modes;
-2. a start without knowing the answer: the quasi-steady vortex-lattice estimate (quasi_steady.py)
-   at the first Mach number; at the next ones the previous Mach number's flutter V* times the
-   ratio of the two estimates;
+2. a start without knowing the answer: the doublet-lattice p-k estimate (doublet_estimate.py) at
+   the first Mach number; at the next ones the previous Mach number's flutter V* times the ratio
+   of the two estimates; the first records sized for the estimate's crossing branch;
 3. tether-flutter search: coupled responses (agard_case.py) two at a time, every mode's damping
    from the plate's response in its wind-off modes (modal-history.csv) with a band, each record
    holding --cycles cycles of the slowest lightly damped mode after the pulse, runs cached by a
@@ -29,8 +29,10 @@ import subprocess
 import sys
 import time
 
+import doublet_estimate
 import experiment
 import quasi_steady
+from tether_flutter.search import SPREAD
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
@@ -193,6 +195,9 @@ def main():
     p.add_argument("--cycles", type=float, default=4, help="cycles of the slowest lightly damped mode per record")
     p.add_argument("--max-duration", type=float, default=0.6, help="longest record, s")
     p.add_argument("--after", type=float, default=0.02, help="s skipped before the damping fit (the pulse)")
+    p.add_argument("--start", type=float, help="the first Mach number's start V* instead of the estimate (e.g. a "
+                                               "coarser mesh's answer; later Mach numbers scale it as usual)")
+    p.add_argument("--frequency", type=float, help="the first records' mode frequency, Hz, instead of the estimate's")
     p.add_argument("--extra", default="", help="more agard_case.py options, e.g. '--dt 0.001'")
     p.add_argument("--keep", metavar="DIR", help="copy the searches' results and every run's damping inputs "
                                                  "there (e.g. results/quick-plate), so a result can be re-analysed")
@@ -213,11 +218,8 @@ def main():
                         os.path.dirname(mesh)], check=True)
     modes = wind_off_modes(args, workdir)
     _, frequencies, _, _ = quasi_steady.read_mode_table(modes)
-    # The first records: --cycles of a mode between first bending and first torsion, which
-    # coalesce; their harmonic mean (15.3 Hz for the plate), the lower of the usual means: with the
-    # geometric mean (19.0 Hz) the first run at M 0.499 held 3.7 cycles of the bending branch
-    # (16.1 Hz) and was run again. Later records follow the measured modes.
-    frequency = 2 * frequencies[0] * frequencies[1] / (frequencies[0] + frequencies[1])
+    # The first records: --cycles of the crossing branch of the doublet lattice at the first run's
+    # V* (below: the lower of the first pair, where that branch is slowest), unless --frequency.
     extra = args.extra
     if args.structure == "calculix":
         extra += " --modes-file " + calculix_modes(args, workdir)
@@ -226,18 +228,25 @@ def main():
     rows, previous = [], None
     for mach in args.mach:
         started = time.time()
-        # The vortex lattice (Prandtl-Glauert-Goethert) is subsonic only: above M 1 the estimate at
-        # M 0.5 stands in as the wing's scale of V*, and the ratio is taken as 1.
-        cheap = quasi_steady.estimate(mach if mach < 1 else 0.5, modes)["vstar"]
-        ratio = cheap / previous[0] if previous and mach < 1 else 1.0
-        start = previous[1] * ratio if previous else cheap
+        # The doublet lattice is subsonic only: above M 1 its estimate at M 0.5 stands in as the
+        # wing's scale of V* for a first Mach number, and the ratio is taken as 1.
+        cheap = doublet_estimate.estimate(mach if mach < 1 else 0.5, modes)
+        if cheap is None and not (previous or args.start):
+            sys.exit(f"agard: the doublet lattice finds no flutter at M {mach:g} up to 20 kg/m^3: give --start")
+        ratio = cheap["vstar"] / previous[0] if previous and previous[0] and cheap and mach < 1 else 1.0
+        start = previous[1] * ratio if previous else (args.start or cheap["vstar"])
         how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
-               else "the quasi-steady vortex-lattice estimate" + (" at M 0.5 (subsonic only)" if mach >= 1 else ""))
-        print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; quasi-steady V* {cheap:.4f})", flush=True)
-        # the previous Mach number's flutter frequency, less 5 %, where it is lower than the first
-        # guess: into the dip the flutter mode slows (M 0.960's first run, sized for 15.3 Hz, held
-        # 3.9 cycles of a 14.2 Hz mode and ran again)
-        guess = min(frequency, 0.95 * rows[-1]["frequency_hz"]) if rows else frequency
+               else "--start" if args.start
+               else "the doublet-lattice estimate" + (" at M 0.5 (subsonic only)" if mach >= 1 else ""))
+        lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \
+            "no flutter in the doublet lattice"
+        print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; {lattice})", flush=True)
+        guess = args.frequency or (doublet_estimate.branch_frequency(cheap, start * (1 - SPREAD)) if cheap
+                                   else 0.95 * rows[-1]["frequency_hz"] if rows else 15.0)
+        # into the dip the flutter mode slows below the lattice's (no shocks there): the previous
+        # Mach number's flutter frequency, less 5 %, where lower
+        if rows:
+            guess = min(guess, 0.95 * rows[-1]["frequency_hz"])
         summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
         rows.append(row_of(mach, summary, time.time() - started))
         left = len(args.mach) - len(rows)
@@ -245,7 +254,7 @@ def main():
             spent = (time.time() - begin) / 60
             print(f"agard: M {mach:g} done ({rows[-1]['minutes']:.1f} min); {left} Mach number(s) to go, "
                   f"~{spent / len(rows) * left:.0f} min more at this pace", flush=True)
-        previous = (cheap, summary["flutter_vstar"], mach)
+        previous = (cheap["vstar"] if cheap else None, summary["flutter_vstar"], mach)
         plots = subprocess.run([sys.executable, os.path.join(HERE, "plot_agard.py"),
                                 os.path.join(workdir, f"M{mach:.3f}"), "--mach", str(mach), "--structure",
                                 args.structure], capture_output=True, text=True)

@@ -19,9 +19,9 @@ omega = Im p, iterated; at the experiment's speed for the Mach number the densit
 mode's Re p turns positive (bisected). The speed index follows from the density (experiment.py).
 """
 import argparse
+import csv
 import math
-import os
-import sys
+import time
 
 import numpy as np
 from scipy.interpolate import CubicSpline
@@ -33,6 +33,9 @@ from tether_flutter import doublet_lattice
 
 # reduced frequencies (omega b_s / U) where the forces are computed; splines in between
 REDUCED_FREQUENCIES = (0.0, 0.08, 0.16, 0.25, 0.35, 0.5, 0.7, 1.0, 1.4)
+# the lattice of the search's estimate, chosen by convergence (README): V* 0.4257 / 0.4327 /
+# 0.4356 / 0.4386 with 4x12 / 6x18 / 8x24 / 10x30 boxes at M 0.499 (14 s for 8x24)
+CHORDWISE, SPANWISE = 8, 24
 
 
 def boxes(chordwise, spanwise):
@@ -56,7 +59,7 @@ def boxes(chordwise, spanwise):
             zip(("a", "b", "receive", "load", "chord", "area"), (a, b, receive, load, chords, areas))}
 
 
-def aerodynamic_forces(mach, speed, modes_file, chordwise=8, spanwise=24):
+def aerodynamic_forces(mach, speed, modes_file, chordwise=CHORDWISE, spanwise=SPANWISE):
     """(omega grid rad/s, Q at each: complex modes x modes) of the wing in the plate's modes."""
     points, _, _, dz = read_mode_table(modes_file)
     lattice = boxes(chordwise, spanwise)
@@ -111,7 +114,7 @@ class PkSolver:
         return [self.root(density, p) for p in previous]
 
 
-def estimate(mach, modes_file, velocity=None, chordwise=8, spanwise=24, densities=None):
+def estimate(mach, modes_file, velocity=None, chordwise=CHORDWISE, spanwise=SPANWISE, densities=None):
     """{'vstar', 'frequency_hz', 'density', 'mode', 'branches'}: the first p-k root to cross zero
     damping as the density rises at the speed of --mach; None if none does up to 20 kg/m^3.
     'branches': per density of the scan, each branch's (V*, frequency Hz, damping ratio)."""
@@ -154,19 +157,36 @@ def branch_frequency(result, vstar):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--mach", type=float, required=True)
+    p.add_argument("--mach", type=float, nargs="+", required=True)
     p.add_argument("--modes", required=True, help="a Tether mode table (structure-plate analysis = modes)")
     p.add_argument("--speed", type=float, help="m/s (default: the experiment's at --mach)")
-    p.add_argument("--boxes", default="8x24", help="chordwise x spanwise boxes")
+    p.add_argument("--boxes", nargs="+", default=[f"{CHORDWISE}x{SPANWISE}"],
+                   help="chordwise x spanwise boxes; several: a convergence study")
+    p.add_argument("--csv", help="write the table there")
     args = p.parse_args()
-    if args.mach >= 1:
-        p.error("the doublet lattice is for subsonic flow (M < 1)")
-    nc, ns = (int(v) for v in args.boxes.split("x"))
-    result = estimate(args.mach, args.modes, args.speed, nc, ns)
-    if result is None:
-        raise SystemExit("doublet_estimate: no flutter for densities up to 20 kg/m^3")
-    print(f"doublet lattice {args.boxes}, p-k, M {args.mach}: flutter V* {result['vstar']:.4f} at "
-          f"{result['frequency_hz']:.2f} Hz, mode {result['mode']} branch (rho {result['density']:.4g} kg/m^3)")
+    rows = []
+    for mach in args.mach:
+        if mach >= 1:
+            p.error("the doublet lattice is for subsonic flow (M < 1)")
+        for boxes_text in args.boxes:
+            nc, ns = (int(v) for v in boxes_text.split("x"))
+            started = time.time()
+            result = estimate(mach, args.modes, args.speed, nc, ns)
+            if result is None:
+                print(f"doublet lattice {boxes_text}, M {mach}: no flutter for densities up to 20 kg/m^3")
+                continue
+            rows.append({"mach": mach, "boxes": boxes_text, "vstar": round(result["vstar"], 5),
+                         "frequency_hz": round(result["frequency_hz"], 3), "branch": result["mode"],
+                         "density": round(result["density"], 5), "seconds": round(time.time() - started, 1)})
+            print(f"doublet lattice {boxes_text}, p-k, M {mach}: flutter V* {result['vstar']:.4f} at "
+                  f"{result['frequency_hz']:.2f} Hz, mode {result['mode']} branch (rho {result['density']:.4g} "
+                  f"kg/m^3), {rows[-1]['seconds']} s", flush=True)
+    if args.csv and rows:
+        with open(args.csv, "w", newline="") as f:
+            f.write(f"# doublet_estimate.py --mach {' '.join(map(str, args.mach))} --boxes {' '.join(args.boxes)}\n")
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
 
 
 if __name__ == "__main__":

@@ -10,13 +10,29 @@
    the formula's (the two should share the planform error).
 3. The lattice converges: 10 x 30 and 20 x 60 agree within 1 %.
 4. The centre of pressure lies within 5 % of c_mac of the mean aerodynamic chord's quarter chord.
+5. The doublet-lattice estimate's boxes (doublet_estimate.py, 8 x 24) in steady flow: its steady
+   part (horseshoes on the boxes' doublet lines, ΔCp as unknowns) gives the lattice's 20 x 60
+   lift slope at M 0.499 within 2 % (the same theory on a coarser lattice: 10 x 30 is within 1 %);
+   the unsteady part is checked in tools/flutter/test_doublet_lattice.py.
 """
 import math
 import os
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import vortex_lattice as vl  # noqa: E402
+import doublet_estimate as de  # noqa: E402
+from tether_flutter import doublet_lattice as dl  # noqa: E402
+
+
+def doublet_lift_slope(mach):
+    """Steady CL_alpha of the doublet-lattice boxes: Delta Cp for w / U = -1 (unit incidence)."""
+    boxes = de.boxes(de.CHORDWISE, de.SPANWISE)
+    steady = dl.steady_influence(boxes["receive"], boxes["a"], boxes["b"], boxes["chord"], mach)
+    pressure = np.linalg.solve(steady, -np.ones(len(boxes["chord"])))
+    return abs(np.sum(pressure * boxes["area"])) / np.sum(boxes["area"])
 
 ASPECT = (2 * vl.SEMISPAN) ** 2 / ((vl.ROOT_CHORD + vl.TIP_CHORD) * vl.SEMISPAN)
 # mid-chord sweep: the mid-chord line runs from 0.5 root chord to TIP_LE + 0.5 tip chord
@@ -38,6 +54,7 @@ def main():
         ("M 0.499 CL_alpha vs DATCOM", cl5, datcom(0.499), 0.03),
         ("compressibility factor vs DATCOM", cl5 / cl0, datcom(0.499) / datcom(0.0), 0.02),
         ("lattice 10x30 vs 20x60", cl5, cl5_fine, 0.01),
+        ("doublet-lattice boxes 8x24, steady, vs lattice 20x60", doublet_lift_slope(0.499), cl5_fine, 0.02),
     ]
     for name, got, want, tol in checks:
         err = got / want - 1

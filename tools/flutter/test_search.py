@@ -166,6 +166,15 @@ def check_modal(root, failures):
           f"{result['frequency_hz']:.2f} Hz, mode {result['flutter_mode']}")
     if abs(result["flutter_vstar"] / 0.7 - 1) > 0.005 or not result["flutter_mode"].startswith("mode 2"):
         failures.append(f"crossing branches: {result['flutter_vstar']}, {result['flutter_mode']}")
+    # re-analysed from its results.json alone (tether-flutter crossings): the same crossing
+    out = subprocess.run([sys.executable, os.path.join(HERE, "tether-flutter"), "crossings",
+                          os.path.join(root, "crossing", "results.json")], capture_output=True, text=True)
+    table = json.loads(out.stdout) if out.returncode == 0 else []
+    lowest = table[0] if table else None
+    print(f"  re-analysed: {[(c['branch'], round(c['vstar'], 4)) for c in table]}")
+    if not lowest or abs(lowest["vstar"] / result["flutter_vstar"] - 1) > 1e-9 or \
+            not lowest["branch"].startswith("mode 2"):
+        failures.append(f"tether-flutter crossings disagrees with the search: {table} {out.stderr}")
     result, log = search(os.path.join(root, "fast"), modal + ["--start", "0.3"], "fast")
     print(f"the least damped mode is not the one that crosses: flutter V* {result['flutter_vstar']:.4f} (0.5), "
           f"mode {result['flutter_mode']}, {result['runs']} runs")

@@ -58,3 +58,29 @@ def unstable_branch(results, lo, hi):
         return None
     candidates.sort(key=lambda c: (c[1], c[0]))
     return candidates[0][2]
+
+
+def _zero(v0, v1, z0, z1):
+    return v0 + (v1 - v0) * z0 / (z0 - z1) if (z0 > 0) != (z1 > 0) else None
+
+
+def crossing_table(results):
+    """Every damped-to-divergent crossing of every branch in a search's results (linear in V*
+    between the two runs): [{branch, bracket, vstar, band, frequency_hz, zeta}] sorted by V*; the
+    band is where the runs' damping bands' edges reach zero (the bracket's end where an edge
+    keeps its sign). For re-analysing a search that was stopped before its bracket closed."""
+    rows = []
+    for branch in branches(results):
+        points = branch["points"]
+        for (v0, m0), (v1, m1) in zip(points, points[1:]):
+            if not (m0["zeta"] > 0 >= m1["zeta"]):
+                continue
+            vstar = _zero(v0, v1, m0["zeta"], m1["zeta"])
+            edges = [_zero(v0, v1, m0["zeta_band"][k], m1["zeta_band"][k]) for k in (0, 1)]
+            band = sorted(e if e is not None else (v0 if k == 0 else v1) for k, e in enumerate(edges))
+            share = (vstar - v0) / (v1 - v0)
+            rows.append({"branch": branch["name"], "bracket": [v0, v1], "vstar": vstar, "band": band,
+                         "frequency_hz": m0["frequency"] + share * (m1["frequency"] - m0["frequency"]),
+                         "zeta": [m0["zeta"], m1["zeta"]]})
+    return sorted(rows, key=lambda r: r["vstar"])
+

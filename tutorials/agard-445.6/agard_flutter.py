@@ -228,16 +228,16 @@ def main():
     rows, previous = [], None
     for mach in args.mach:
         started = time.time()
-        # The doublet lattice is subsonic only: above M 1 its estimate at M 0.5 stands in as the
+        # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
         # wing's scale of V* for a first Mach number, and the ratio is taken as 1.
-        cheap = doublet_estimate.estimate(mach if mach < 1 else 0.5, modes)
+        cheap = doublet_estimate.estimate(mach if mach < 1 else 0.499, modes)
         if cheap is None and not (previous or args.start):
             sys.exit(f"agard: the doublet lattice finds no flutter at M {mach:g} up to 20 kg/m^3: give --start")
         ratio = cheap["vstar"] / previous[0] if previous and previous[0] and cheap and mach < 1 else 1.0
         start = previous[1] * ratio if previous else (args.start or cheap["vstar"])
         how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
                else "--start" if args.start
-               else "the doublet-lattice estimate" + (" at M 0.5 (subsonic only)" if mach >= 1 else ""))
+               else "the doublet-lattice estimate" + (" at M 0.499 (subsonic only)" if mach >= 1 else ""))
         lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \
             "no flutter in the doublet lattice"
         print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; {lattice})", flush=True)

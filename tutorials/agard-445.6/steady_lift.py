@@ -59,6 +59,15 @@ def run(build, mesh_file, flux, limiter, folder):
             "cm": float(cm), "seconds": round(time.time() - started, 1)}
 
 
+def write_table(path, rows):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as f:
+        f.write(f"# steady_lift.py, M {MACH}, alpha {ALPHA_DEG} deg\n")
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))  # the first row is a flow run's: every column
+        w.writeheader()
+        w.writerows(rows)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--meshes", nargs="+", default=["quick", "fine"], choices=["coarse", "quick", "fine"])
@@ -69,6 +78,8 @@ def main():
     args = p.parse_args()
     build = os.path.abspath(args.build)
     lattice_cl, lattice_xcp = vortex_lattice.solve(MACH, 20, 60)
+    lattice_row = {"mesh": "vortex lattice 20x60", "flux": "", "limiter": "", "cl_alpha": round(lattice_cl, 4),
+                   "against_lattice_percent": 0.0, "x_cp_m": round(lattice_xcp, 4)}
     rows = []
     for size in args.meshes:
         mesh = os.path.join(os.path.abspath(args.mesh_dir), f"agard-{size}.msh")
@@ -86,15 +97,7 @@ def main():
             print(f"steady_lift: {name}: CL_alpha {cl_alpha:.4f} /rad ({row['against_lattice_percent']:+.1f} % "
                   f"against the lattice's {lattice_cl:.4f}), x_cp {row['x_cp_m']:.4f} m, CD {result['cd']:.5f}, "
                   f"{result['iterations']} iterations (drop {result['log10_drop']}), {result['seconds']} s", flush=True)
-    rows.append({"mesh": "vortex lattice 20x60", "flux": "", "limiter": "", "cl_alpha": round(lattice_cl, 4),
-                 "against_lattice_percent": 0.0, "x_cp_m": round(lattice_xcp, 4)})
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w", newline="") as f:
-        fields = list(rows[0])
-        f.write(f"# steady_lift.py, M {MACH}, alpha {ALPHA_DEG} deg\n")
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
+            write_table(args.out, rows + [lattice_row])  # after every variant: a long fine run loses nothing
     print(f"steady_lift: {args.out}")
 
 

@@ -218,8 +218,6 @@ def main():
                         os.path.dirname(mesh)], check=True)
     modes = wind_off_modes(args, workdir)
     _, frequencies, _, _ = quasi_steady.read_mode_table(modes)
-    # The first records: --cycles of the crossing branch of the doublet lattice at the first run's
-    # V* (below: the lower of the first pair, where that branch is slowest), unless --frequency.
     extra = args.extra
     if args.structure == "calculix":
         extra += " --modes-file " + calculix_modes(args, workdir)
@@ -241,10 +239,12 @@ def main():
         lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \
             "no flutter in the doublet lattice"
         print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; {lattice})", flush=True)
+        # the first records' mode: the lattice's crossing branch at the pair's lower run, or the
+        # wind-off bending and torsion's harmonic mean without a lattice estimate; into the dip the
+        # flutter mode slows below the lattice's (no shocks there): the previous Mach number's
+        # flutter frequency, less 5 %, where lower
         guess = args.frequency or (doublet_estimate.branch_frequency(cheap, start * (1 - SPREAD)) if cheap
-                                   else 0.95 * rows[-1]["frequency_hz"] if rows else 15.0)
-        # into the dip the flutter mode slows below the lattice's (no shocks there): the previous
-        # Mach number's flutter frequency, less 5 %, where lower
+                                   else 2 * frequencies[0] * frequencies[1] / (frequencies[0] + frequencies[1]))
         if rows:
             guess = min(guess, 0.95 * rows[-1]["frequency_hz"])
         summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))

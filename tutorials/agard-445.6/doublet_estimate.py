@@ -59,9 +59,9 @@ def boxes(chordwise, spanwise):
             zip(("a", "b", "receive", "load", "chord", "area"), (a, b, receive, load, chords, areas))}
 
 
-def aerodynamic_forces(mach, speed, modes_file, chordwise=CHORDWISE, spanwise=SPANWISE):
-    """(omega grid rad/s, Q at each: complex modes x modes) of the wing in the plate's modes."""
-    points, _, _, dz = read_mode_table(modes_file)
+def aerodynamic_forces(mach, speed, points, dz, chordwise=CHORDWISE, spanwise=SPANWISE):
+    """(omega grid rad/s, Q at each: complex modes x modes) of the wing in the modes dz given at
+    the structure's points (a mode table's)."""
     lattice = boxes(chordwise, spanwise)
     pad = lambda p: np.column_stack([p, np.zeros(len(p))])
     receive, load = pad(lattice["receive"]), pad(lattice["load"])
@@ -87,6 +87,7 @@ class PkSolver:
         self.spline = CubicSpline(omegas, forces, axis=0)
         self.omega_wind_off = 2 * math.pi * np.asarray(frequencies_hz)
         self.mass = np.diag(masses)
+        self.mass_inverse = np.diag(1.0 / np.asarray(masses))
         self.stiffness = np.diag(masses * self.omega_wind_off ** 2)
         self.speed = speed
 
@@ -96,8 +97,7 @@ class PkSolver:
         not in frequency alone: where two branches coalesce their frequencies nearly agree and
         their damping tells them apart."""
         q = 0.5 * density * self.speed ** 2
-        n = len(self.mass)
-        m_inv = np.linalg.inv(self.mass)
+        n, m_inv = len(self.mass), self.mass_inverse
         omega = previous.imag
         for _ in range(100):
             force = self.spline(omega)
@@ -119,8 +119,8 @@ def estimate(mach, modes_file, velocity=None, chordwise=CHORDWISE, spanwise=SPAN
     damping as the density rises at the speed of --mach; None if none does up to 20 kg/m^3.
     'branches': per density of the scan, each branch's (V*, frequency Hz, damping ratio)."""
     velocity = velocity or experiment.speed(mach)[0]
-    _, frequencies, masses, _ = read_mode_table(modes_file)
-    omegas, forces = aerodynamic_forces(mach, velocity, modes_file, chordwise, spanwise)
+    points, frequencies, masses, dz = read_mode_table(modes_file)
+    omegas, forces = aerodynamic_forces(mach, velocity, points, dz, chordwise, spanwise)
     solver = PkSolver(omegas, forces, frequencies, masses, velocity)
     # steps of 1 % in V* (2 % in density): fine enough to follow the branches through coalescence
     densities = densities if densities is not None else np.geomspace(0.01, 20.0, 390)
@@ -142,7 +142,7 @@ def estimate(mach, modes_file, velocity=None, chordwise=CHORDWISE, spanwise=SPAN
                     lo, start = mid, p
             p = solver.root(hi, start)
             return {"vstar": vstar_of(hi, velocity), "frequency_hz": p.imag / (2 * math.pi), "density": hi,
-                    "mode": mode + 1, "branches": branches, "solver": solver}
+                    "mode": mode + 1, "branches": branches}
         previous = (rho, roots)
         guesses = roots
     return None

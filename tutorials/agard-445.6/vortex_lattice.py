@@ -19,29 +19,8 @@ import math
 import numpy as np
 
 from make_mesh import ROOT_CHORD, SEMISPAN, TIP_CHORD, TIP_LE
+from tether_flutter.doublet_lattice import horseshoe_w
 B_S = 0.27935  # the reference root semichord the flow's CM is divided by
-
-
-def segment_velocity(points, a, b):
-    """Velocity induced at `points` (n x 3) by a unit-strength straight vortex a -> b (Biot-Savart)."""
-    r1, r2 = points - a, points - b
-    cross = np.cross(r1, r2)
-    norm2 = np.einsum("ij,ij->i", cross, cross)
-    r0 = b - a
-    n1 = np.linalg.norm(r1, axis=1)
-    n2 = np.linalg.norm(r2, axis=1)
-    dot = (r1 @ r0) / n1 - (r2 @ r0) / n2
-    out = np.zeros_like(points)
-    ok = norm2 > 1e-14
-    out[ok] = cross[ok] * (dot[ok] / (4 * math.pi * norm2[ok]))[:, None]
-    return out
-
-
-def horseshoe_w(points, a, b, far=1e3):
-    """Vertical velocity at points from a horseshoe: trailing leg in from +x far, bound a -> b, out to +x far."""
-    a_far, b_far = a + [far, 0, 0], b + [far, 0, 0]
-    v = segment_velocity(points, a_far, a) + segment_velocity(points, a, b) + segment_velocity(points, b, b_far)
-    return v[:, 2]
 
 
 def lattice(mach, nc, ns):

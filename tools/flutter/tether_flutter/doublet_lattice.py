@@ -133,6 +133,13 @@ def _segment_w(points, a, b):
     return w
 
 
+def horseshoe_w(points, a, b, far=1e3):
+    """Vertical velocity at points (n x 3) from a unit horseshoe: a trailing leg in from +x far,
+    bound a -> b, out to +x far."""
+    downstream = np.array([far, 0.0, 0.0])
+    return _segment_w(points, a + downstream, a) + _segment_w(points, a, b) + _segment_w(points, b, b + downstream)
+
+
 def steady_influence(receivers, line_a, line_b, chords, mach, mirror=True, far=1e3):
     """D0 (receivers x boxes): horseshoes bound on the doublet lines, legs streamwise to +x far,
     in the Prandtl-Glauert frame x / beta, with Gamma = Delta Cp U dx / 2 per unit U."""
@@ -142,12 +149,10 @@ def steady_influence(receivers, line_a, line_b, chords, mach, mirror=True, far=1
     points, a_all, b_all = pad(receivers), pad(line_a), pad(line_b)
     flip = np.array([1.0, -1.0, 1.0])
     out = np.zeros((len(points), len(a_all)))
-    downstream = np.array([far, 0.0, 0.0])
     for k, (a, b) in enumerate(zip(a_all, b_all)):
         pairs = [(a, b)] + ([(b * flip, a * flip)] if mirror else [])
         for p, q in pairs:
-            out[:, k] += (_segment_w(points, p + downstream, p) + _segment_w(points, p, q)
-                          + _segment_w(points, q, q + downstream))
+            out[:, k] += horseshoe_w(points, p, q, far)
     return out * (0.5 * np.asarray(chords))[None, :]
 
 

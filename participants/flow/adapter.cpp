@@ -91,6 +91,7 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
   const double ownStep = in.number("coupling.time_step");
   const int outputEvery = in.integer("coupling.output_every");
   const bool warmStart = in.flag("coupling.warm_start");
+  const bool keepPreconditioner = in.flag("coupling.keep_preconditioner");
   std::ofstream history; // rank 0 writes it
   if (isRoot(*setup->dual))
     history.open(setup->outputDirectory + "/coupled-history.csv");
@@ -115,7 +116,7 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
     writeLoads();
     participant.advance(dt);
     if (participant.requiresReadingCheckpoint()) {
-      flow.restore(saved, warmStart);
+      flow.restore(saved, warmStart, keepPreconditioner);
       ++iterations;
       continue;
     }

@@ -25,15 +25,14 @@ mid-surface, the JST flux (its steady lift on the quick mesh is the closest to t
 lattice's; README).
 """
 import argparse
-import csv
 import hashlib
-import json
 import os
 import subprocess
 import sys
 import time
 
 import experiment
+from tether_flutter.runs import write_run_summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
@@ -257,25 +256,8 @@ def main():
     started = time.time()
     result = subprocess.run([os.path.join(os.path.abspath(args.build), "coupling-lib", "tools", "tether"), "run",
                              "run.case"], cwd=args.out, env=env)
-    run_summary(args.out, time.time() - started)
+    write_run_summary(args.out, time.time() - started)
     sys.exit(result.returncode)
-
-
-def run_summary(folder, seconds):
-    """run-summary.json: what the flow did over the run (windows, flow steps that ended
-    unconverged, warm starts Newton could not use, sub-iterations) and its wall time; the
-    flutter search keeps it with the run's result."""
-    path = os.path.join(folder, "fluid-output", "coupled-history.csv")
-    rows = []
-    if os.path.exists(path):
-        with open(path) as f:
-            rows = [r for r in csv.DictReader(f) if r.get("fallbacks")]  # complete rows only
-    total = lambda key: sum(int(r[key]) for r in rows)
-    summary = {"windows": len(rows), "unconverged_flow_steps": total("unconverged"),
-               "newton_fallbacks": total("fallbacks"), "sub_iterations": total("iterations"),
-               "seconds": round(seconds, 1)}
-    with open(os.path.join(folder, "run-summary.json"), "w") as f:
-        json.dump(summary, f, indent=1)
 
 
 def programs(args):

@@ -18,6 +18,11 @@ Per Mach number (experiment.py: the test speed; the density sets V*):
    unstable, runs, minutes; against the experiment at M 0.499 only), WORKDIR/boundary.csv,
    WORKDIR/flutter-boundary.png, and per Mach number V-g/V-f, tip response and steady Cp
    (plot_agard.py).
+
+    agard_flutter.py --plot-only results/sweep-quick-plate/boundary.csv \
+        --point "fine mesh=0.96:results/fine-M0.960/crossings.json" --output flutter-boundary.png
+
+draws a boundary again, with other searches' crossings as extra points.
 """
 import argparse
 import csv
@@ -89,7 +94,9 @@ def search(args, mach, mesh, estimate, frequency, extra, workdir):
         return json.load(f)
 
 
-def row_of(mach, summary, seconds):
+def row_of(mach, summary, seconds, lattice):
+    """One line of the boundary table; `lattice`: the doublet-lattice estimate at this Mach number
+    (subsonic only; None above M 1 or without flutter in it)."""
     flow = experiment.conditions(mach, summary["flutter_vstar"])
     return {"mach": mach, "vstar": summary["flutter_vstar"], "vstar_low": summary["band"][0],
             "vstar_high": summary["band"][1],
@@ -98,7 +105,9 @@ def row_of(mach, summary, seconds):
             "density": flow["density"], "mode": summary["flutter_mode"], "runs": summary["runs"],
             "minutes": seconds / 60, "fewest_cycles": summary["fewest_cycles"],
             "estimators_disagree_at": " ".join(f"{v:.4f}" for v in summary["estimators_disagree_at"]),
-            "speed_assumed": experiment.speed(mach)[1]}
+            "speed_assumed": experiment.speed(mach)[1],
+            "lattice_vstar": lattice["vstar"] if lattice else "",
+            "lattice_frequency_ratio": 2 * math.pi * lattice["frequency_hz"] / experiment.OMEGA_ALPHA if lattice else ""}
 
 
 def print_table(rows, args, minutes):
@@ -126,7 +135,10 @@ def print_table(rows, args, minutes):
                 "thesis (Zheng 2005): V*", VSTAR_THESIS, 100 * (VSTAR_THESIS / experiment.VSTAR_0499 - 1)))
 
 
-def plot_boundary(rows, path):
+def plot_boundary(rows, path, points=()):
+    """V* and omega_f/omega_alpha against M: the searches with their bands, the doublet lattice's
+    estimates (where the table has them), the experiment at M 0.499, and `points`: more results
+    as (label, mach, vstar, frequency_ratio) — another mesh's, say."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -139,6 +151,15 @@ def plot_boundary(rows, path):
                 yerr=[[r["vstar"] - r["vstar_low"] for r in rows], [r["vstar_high"] - r["vstar"] for r in rows]],
                 fmt="o-", capsize=4, label="Tether (Euler + plate, automated search; band: damping bands)")
     af.plot(m, [r["frequency_ratio"] for r in rows], "o-")
+    lattice = [r for r in rows if r.get("lattice_vstar") not in (None, "")]
+    if lattice:
+        av.plot([r["mach"] for r in lattice], [float(r["lattice_vstar"]) for r in lattice], "--", color="0.45",
+                label="doublet lattice (linear, the search's start)")
+        af.plot([r["mach"] for r in lattice], [float(r["lattice_frequency_ratio"]) for r in lattice], "--",
+                color="0.45")
+    for (label, mach, vstar, ratio), marker in zip(points, "sD^v<>"):
+        av.plot([mach], [vstar], marker, ms=8, mfc="none", label=label)
+        af.plot([mach], [ratio], marker, ms=8, mfc="none")
     av.plot([0.499], [experiment.VSTAR_0499], "g*", ms=13, label="experiment (Yates), M 0.499")
     af.plot([0.499], [experiment.FREQUENCY_RATIO_0499], "g*", ms=13)
     av.set_ylabel("flutter speed index V*")
@@ -150,6 +171,27 @@ def plot_boundary(rows, path):
     av.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
+
+
+def read_point(text):
+    """--point LABEL=MACH:CROSSINGS_JSON: the lowest crossing a search (tether-flutter crossings)
+    found, as a plot point."""
+    label, _, rest = text.partition("=")
+    mach, _, path = rest.partition(":")
+    with open(path) as f:
+        lowest = min(json.load(f), key=lambda c: c["vstar"])
+    return (label, float(mach), lowest["vstar"], 2 * math.pi * lowest["frequency_hz"] / experiment.OMEGA_ALPHA)
+
+
+def plot_only(args):
+    with open(args.plot_only) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for key in ("mach", "vstar", "vstar_low", "vstar_high", "frequency_ratio"):
+            r[key] = float(r[key])
+    output = args.output or os.path.join(os.path.dirname(os.path.abspath(args.plot_only)), "flutter-boundary.png")
+    plot_boundary(rows, output, [read_point(p) for p in args.point])
+    print(f"agard: wrote {output}")
 
 
 def keep(workdir, target, machs, structure):
@@ -201,9 +243,16 @@ def main():
     p.add_argument("--extra", default="", help="more agard_case.py options, e.g. '--dt 0.001'")
     p.add_argument("--keep", metavar="DIR", help="copy the searches' results and every run's damping inputs "
                                                  "there (e.g. results/quick-plate), so a result can be re-analysed")
+    p.add_argument("--plot-only", metavar="CSV", help="only draw the boundary of a boundary.csv this script wrote")
+    p.add_argument("--point", action="append", default=[], metavar="LABEL=MACH:CROSSINGS_JSON",
+                   help="with --plot-only: one more result on the plot, the lowest crossing of a search's "
+                        "crossings.json (tether-flutter crossings), e.g. 'fine mesh=0.96:results/fine-M0.960/crossings.json'")
+    p.add_argument("--output", help="with --plot-only: the plot's path (default: beside the CSV)")
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
     p.add_argument("--mesh-dir", default=os.path.join(HERE, "mesh"), help="where the flow mesh is (made if missing)")
     args = p.parse_args()
+    if args.plot_only:
+        return plot_only(args)
     for mach in args.mach:
         try:
             experiment.speed(mach)
@@ -248,7 +297,7 @@ def main():
         if rows:
             guess = min(guess, 0.95 * rows[-1]["frequency_hz"])
         summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
-        rows.append(row_of(mach, summary, time.time() - started))
+        rows.append(row_of(mach, summary, time.time() - started, cheap if mach < 1 else None))
         left = len(args.mach) - len(rows)
         if left:
             spent = (time.time() - begin) / 60

@@ -15,15 +15,13 @@ frequency, the run's seconds and flow summary) is what the README's tables are m
 import argparse
 import concurrent.futures
 import csv
-import json
 import os
 import shlex
-import subprocess
 import sys
-import time
 
 from tether_flutter.analysis import analyse_modal_history
 from tether_flutter.modal import match
+from tether_flutter.runs import RunFailed, read_run_summary, run_once
 from tether_flutter.tracking import shape_of
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -37,23 +35,10 @@ def command_of(args, options, folder):
 
 def run(args, name, options):
     folder = os.path.join(os.path.abspath(args.workdir), name.replace(" ", "_"))
-    command = command_of(args, options, folder)
-    line = "# " + " ".join(command) + "\n"
-    log = os.path.join(folder, "runner.log")
-    if os.path.exists(log) and os.path.exists(os.path.join(folder, "done")):
-        with open(log) as f:
-            if f.readline() == line:
-                return folder
-    os.makedirs(folder, exist_ok=True)
-    started = time.time()
-    with open(log, "w") as f:
-        f.write(line)
-        f.flush()
-        code = subprocess.call(command, stdout=f, stderr=subprocess.STDOUT)
-    if code != 0:
-        sys.exit(f"convergence study: {name} failed (exit {code}); see {log}")
-    with open(os.path.join(folder, "done"), "w") as f:
-        f.write(f"{time.time() - started:.1f}\n")
+    try:
+        run_once(command_of(args, options, folder), folder)
+    except RunFailed as e:
+        sys.exit(f"convergence study: {name}: {e}")
     return folder
 
 
@@ -82,10 +67,7 @@ def main():
         mode = match(dict(base, shape=shape_of(base)), [dict(m, shape=shape_of(m)) for m in result["modes"]])
         with open(os.path.join(folder, "done")) as f:
             seconds = float(f.read() or 0)
-        summary = {}
-        if os.path.exists(os.path.join(folder, "run-summary.json")):
-            with open(os.path.join(folder, "run-summary.json")) as f:
-                summary = json.load(f)
+        summary = read_run_summary(folder)
         damping = ({"zeta": mode["zeta"], "zeta_low": mode["zeta_band"][0], "zeta_high": mode["zeta_band"][1],
                     "frequency_hz": mode["frequency"], "mode": mode["structural_mode"]} if mode else
                    {"zeta": "", "zeta_low": "", "zeta_high": "", "frequency_hz": "", "mode": "not found"})

@@ -16,6 +16,9 @@ import math
 import os
 import subprocess
 import sys
+import time
+
+from tether_flutter.runs import write_run_summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 GAMMA = 1.4
@@ -57,7 +60,7 @@ steady.residual_drop = 1e-8
 steady.print_every = 0
 scheme.flux = {args.flux}
 pitching.newton_drop = {args.newton_drop}
-pitching.max_newton = 10
+pitching.max_newton = {args.max_newton}
 run.mode = coupled
 coupling.config = precice-config.xml
 coupling.participant = Fluid
@@ -177,6 +180,7 @@ def main():
     p.add_argument("--acceleration", choices=["none", "aitken", "iqn-ils"], default="none")
     p.add_argument("--deformation", default="rigid", help="flow mesh motion: rigid, two-zone-laplace, inverse-distance")
     p.add_argument("--newton-drop", type=float, default=1e-3, help="flow residual drop per step (Newton)")
+    p.add_argument("--max-newton", type=int, default=10, help="flow Newton iterations per step at most")
     p.add_argument("--flux", choices=["roe", "jst"], default="roe", help="flow scheme (the thesis: a JST-type one)")
     p.add_argument("--thickness", type=float, default=None,
                    help="scale the NACA 64A010 ordinates to this thickness ratio (the thesis' Ames model: 0.106)")
@@ -222,7 +226,9 @@ command = {os.path.abspath(os.path.join(args.build, 'participants', 'structure',
     if not os.path.exists(tether):
         sys.exit(f"isogai_case.py: no Tether build in {os.path.abspath(args.build)} "
                  f"({tether} is missing): run scripts/build first or pass --build DIR")
+    started = time.time()
     result = subprocess.run([tether, "run", "run.case"], cwd=args.out)
+    write_run_summary(args.out, time.time() - started)
     sys.exit(result.returncode)
 
 

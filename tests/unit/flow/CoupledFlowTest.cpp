@@ -162,6 +162,11 @@ TEST(CoupledFlow, WarmStartsReachTheColdAnswerInFewerNewtonIterations) {
   solver.startNextStepFrom(firstTry);
   const StepReport warmStep = solver.step(dt, target);
   const double warmError = densityDistance(solver.state(), solution);
+  // Once more from the first try, preconditioned with the matrix the last try assembled.
+  solver.restore(saved);
+  solver.startNextStepFrom(firstTry, true);
+  const StepReport keptStep = solver.step(dt, target);
+  const double keptError = densityDistance(solver.state(), solution);
 
   setup->dual->update(reference);
   UnsteadySettings extrapolated = cold;
@@ -183,6 +188,12 @@ TEST(CoupledFlow, WarmStartsReachTheColdAnswerInFewerNewtonIterations) {
   EXPECT_LT(coldError, 0.05 * stepChange);
   EXPECT_LT(warmError, 0.05 * stepChange);
   EXPECT_LT(aheadError, 0.05 * stepChange);
+  std::printf("kept preconditioner: %d Newton (error %.2e), %d assemblies (repeat: %d)\n",
+              keptStep.newtonIterations, keptError, keptStep.assemblies, warmStep.assemblies);
+  EXPECT_TRUE(keptStep.converged);
+  EXPECT_EQ(warmStep.assemblies, 1);
+  EXPECT_EQ(keptStep.assemblies, 0);
+  EXPECT_LT(keptError, 0.05 * stepChange);
 }
 
 // A guess Newton cannot use — non-physical, or worse than U^n — is dropped and the step starts

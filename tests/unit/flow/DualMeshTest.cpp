@@ -44,3 +44,26 @@ TEST(DualMesh, BoundaryNormalsPointOutOfTheDomain) {
     EXPECT_GT(outward, 0.0);
   }
 }
+
+TEST(DualMesh, RestoredMetricsAreTheBitsOfRecomputedOnes) {
+  flow::VolumeMesh mesh = flow::testing::box(3, BoxCells::Prisms);
+  flow::testing::jiggle(mesh, 0.03, {1.0, 1.0, 1.0});
+  DualMesh dual(mesh);
+  const DualMesh::Metrics saved = dual.metrics();
+  std::vector<flow::Vec3> moved = saved.nodes;
+  for (auto& x : moved)
+    x[2] += 0.01 * x[0] * x[1];
+  dual.update(moved);
+  ASSERT_NE(dual.volumes(), saved.volumes); // the move changed the metrics
+  dual.restore(saved);
+  DualMesh recomputed(mesh);
+  recomputed.update(saved.nodes);
+  EXPECT_EQ(dual.nodes(), recomputed.nodes());
+  EXPECT_EQ(dual.volumes(), recomputed.volumes());
+  for (std::size_t k = 0; k < dual.edges().size(); ++k)
+    EXPECT_EQ(dual.edges()[k].normal, recomputed.edges()[k].normal) << "edge " << k;
+  for (std::size_t k = 0; k < dual.boundary().size(); ++k)
+    EXPECT_EQ(dual.boundary()[k].normal, recomputed.boundary()[k].normal) << "boundary " << k;
+  DualMesh other(flow::testing::box(2, BoxCells::Prisms));
+  EXPECT_THROW(other.restore(saved), std::runtime_error);
+}

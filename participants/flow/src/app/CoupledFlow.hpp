@@ -61,11 +61,14 @@ public:
   /// Back to the checkpoint. Without warmStart the repeated step is bit for bit the first try;
   /// with it, its Newton iteration starts from the state just computed (the previous
   /// sub-iteration's U^{n+1}): the same tolerance, reached in fewer iterations.
-  void restore(const CoupledFlowCheckpoint& saved, bool warmStart = false) {
+  /// `keepPreconditioner` (with `warmStart` only): the repeat also keeps the last try's
+  /// first-order matrix and ILU (UnsteadySolver::startNextStepFrom).
+  void restore(const CoupledFlowCheckpoint& saved, bool warmStart = false,
+               bool keepPreconditioner = false) {
     std::vector<State> iterate = warmStart ? solver_.state() : std::vector<State>{};
     solver_.restore(saved.solver);
     if (warmStart)
-      solver_.startNextStepFrom(std::move(iterate));
+      solver_.startNextStepFrom(std::move(iterate), keepPreconditioner);
   }
 
 private:

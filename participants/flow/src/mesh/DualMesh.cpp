@@ -277,6 +277,29 @@ void DualMesh::update(const std::vector<Vec3>& nodes) {
                                std::to_string(volumes_[i]) + " (unused node or inverted cells)");
 }
 
+DualMesh::Metrics DualMesh::metrics() const {
+  Metrics m{nodes_, {}, {}, volumes_};
+  m.edgeNormals.reserve(edges_.size());
+  for (const auto& e : edges_)
+    m.edgeNormals.push_back(e.normal);
+  m.boundaryNormals.reserve(boundary_.size());
+  for (const auto& b : boundary_)
+    m.boundaryNormals.push_back(b.normal);
+  return m;
+}
+
+void DualMesh::restore(const Metrics& saved) {
+  if (saved.nodes.size() != nodes_.size() || saved.edgeNormals.size() != edges_.size() ||
+      saved.boundaryNormals.size() != boundary_.size())
+    throw std::runtime_error("DualMesh::restore: the saved metrics belong to another mesh");
+  nodes_ = saved.nodes;
+  volumes_ = saved.volumes;
+  for (std::size_t k = 0; k < edges_.size(); ++k)
+    edges_[k].normal = saved.edgeNormals[k];
+  for (std::size_t k = 0; k < boundary_.size(); ++k)
+    boundary_[k].normal = saved.boundaryNormals[k];
+}
+
 void DualMesh::sweptVolumes(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                             std::vector<double>& edgeSwept,
                             std::vector<double>& boundarySwept) const {

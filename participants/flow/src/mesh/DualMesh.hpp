@@ -32,6 +32,15 @@ public:
   explicit DualMesh(const VolumeMesh& mesh, Halo halo = {});
   /// Recomputes all metrics for moved node coordinates (same connectivity).
   void update(const std::vector<Vec3>& nodes);
+  /// Every quantity update() computes, for a checkpoint: restoring copies them back instead of
+  /// recomputing (a coupled run restores each non-final sub-iteration; the recomputation was a
+  /// tenth of its time) and gives the same bits as update(nodes).
+  struct Metrics {
+    std::vector<Vec3> nodes, edgeNormals, boundaryNormals;
+    std::vector<double> volumes;
+  };
+  Metrics metrics() const;
+  void restore(const Metrics& saved);
   /// Volumes swept by each dual face while the nodes move linearly from `before` to `after`,
   /// signed like the face's area vector (edges: i -> j; boundary: outward). Exact, so that
   /// V_i(after) - V_i(before) = sum of the swept volumes of its faces: the discrete geometric

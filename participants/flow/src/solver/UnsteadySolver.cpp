@@ -28,7 +28,7 @@ UnsteadyCheckpoint UnsteadySolver::checkpoint() const {
           boundarySwept_,
           previousEdgeSwept_,
           previousBoundarySwept_,
-          mesh_.nodes(),
+          mesh_.metrics(),
           time_,
           previousDt_,
           steps_};
@@ -46,14 +46,15 @@ void UnsteadySolver::restore(const UnsteadyCheckpoint& saved) {
   previousEdgeSwept_ = saved.previousEdgeSwept;
   previousBoundarySwept_ = saved.previousBoundarySwept;
   guess_.clear();
-  mesh_.update(saved.nodes);
+  mesh_.restore(saved.mesh);
   time_ = saved.time;
   previousDt_ = saved.previousDt;
   steps_ = saved.steps;
 }
 
-void UnsteadySolver::startNextStepFrom(std::vector<State> guess) {
+void UnsteadySolver::startNextStepFrom(std::vector<State> guess, bool keepPreconditioner) {
   guess_ = std::move(guess);
+  keepPreconditioner_ = keepPreconditioner && assembledForStep_ == steps_;
 }
 
 StepReport UnsteadySolver::step(double dt, const std::vector<Vec3>& newNodes) {
@@ -114,7 +115,8 @@ StepReport UnsteadySolver::step(double dt, const std::vector<Vec3>& newNodes) {
   };
   // Newton from the current U_ to the tolerance relative to `first`; gives up at once where the
   // start's residual exceeds `worst`. `residualReady`: R already holds the start's residual.
-  auto newton = [&](double first, double worst, bool residualReady) {
+  // `keep`: precondition with the matrix assembled before (startNextStepFrom).
+  auto newton = [&](double first, double worst, bool residualReady, bool keep) {
     report.converged = false;
     for (int iteration = 0; iteration <= settings_.maxNewtonIterations; ++iteration) {
       const double norm = iteration == 0 && residualReady ? first : unsteadyResidual(iteration);
@@ -132,8 +134,11 @@ StepReport UnsteadySolver::step(double dt, const std::vector<Vec3>& newNodes) {
         diagonal[i] = a0 * V_[i] / dt + V_[i] / pseudo[i];
       // The first-order matrix only preconditions the matrix-free Newton: assemble it once per
       // step and keep its ILU for the step's later Newton iterations.
-      if (iteration == 0 || !settings_.matrixFree)
+      if ((iteration == 0 && !keep) || !settings_.matrixFree) {
         system_.assemble(disc_, U_, diagonal);
+        assembledForStep_ = steps_;
+        ++report.assemblies;
+      }
       // Newton on the full second-order residual, matrix-free; the assembled first-order matrix
       // preconditions (settings_.matrixFree = false: defect correction with that matrix alone).
       report.linearIterations +=
@@ -175,18 +180,20 @@ StepReport UnsteadySolver::step(double dt, const std::vector<Vec3>& newNodes) {
     guess_.clear();
     bool failed = false;
     try {
-      newton(first, reference, false); // a guess worse than U^n is dropped at once
+      // a guess worse than U^n is dropped at once
+      newton(first, reference, false, keepPreconditioner_ && settings_.matrixFree);
     } catch (const std::runtime_error&) {
       failed = true;
     }
     if (failed || !report.converged) {
       U_ = std::move(start);
       report.fellBack = true;
-      newton(first, unbounded, false);
+      newton(first, unbounded, false, false);
     }
   } else {
-    newton(first, unbounded, reference > 0);
+    newton(first, unbounded, reference > 0, false);
   }
+  keepPreconditioner_ = false;
   time_ += dt;
   previousDt_ = dt;
   ++steps_;

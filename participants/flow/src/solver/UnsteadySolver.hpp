@@ -34,6 +34,7 @@ struct StepReport {
   bool converged = false;
   int limitedUpdates = 0; // Newton updates scaled back to keep density and energy positive
   bool fellBack = false;  // Newton from the guess failed; the step started again from U^n
+  int assemblies = 0;     // first-order matrices assembled and factorised (0: one kept)
   ForceCoefficients forces;
 };
 
@@ -43,7 +44,7 @@ struct UnsteadyCheckpoint {
   std::vector<State> U, Uold, Uolder;
   std::vector<double> V, Vold, Volder;
   std::vector<double> edgeSwept, boundarySwept, previousEdgeSwept, previousBoundarySwept;
-  std::vector<Vec3> nodes;
+  DualMesh::Metrics mesh;
   double time = 0.0, previousDt = 0.0;
   int steps = 0;
 };
@@ -58,15 +59,20 @@ public:
   StepReport step(double dt, const std::vector<Vec3>& newNodes);
 
   UnsteadyCheckpoint checkpoint() const;
-  /// Back to a checkpoint: the state, the time levels and the mesh (metrics recomputed from the
-  /// saved nodes, which gives the same bits).
+  /// Back to a checkpoint: the state, the time levels and the mesh (its saved metrics, the same
+  /// bits as recomputing them from the saved nodes).
   void restore(const UnsteadyCheckpoint& saved);
 
   /// The next step's Newton iteration starts from `guess` instead of U^n (e.g. the previous
   /// coupling sub-iteration's U^{n+1}). Its convergence is still measured against the residual
   /// of U^n, so the step meets the same tolerance as without a guess, in fewer iterations; a
   /// guess Newton cannot use is dropped for U^n (StepReport::fellBack).
-  void startNextStepFrom(std::vector<State> guess);
+  /// `keepPreconditioner`: when this step was tried before (a coupling sub-iteration after
+  /// restore), precondition with the first-order matrix and ILU that try assembled instead of
+  /// assembling them again; the guess lies within the coupling's correction of that try's state,
+  /// so the preconditioner is as good and the answer changes only within the Newton tolerance
+  /// (the assembly and factorisation were a seventh of a coupled AGARD step).
+  void startNextStepFrom(std::vector<State> guess, bool keepPreconditioner = false);
 
   const std::vector<State>& state() const { return U_; }
   double time() const { return time_; }
@@ -84,6 +90,8 @@ private:
   std::vector<double> edgeSwept_, boundarySwept_, previousEdgeSwept_, previousBoundarySwept_;
   double time_ = 0.0, previousDt_ = 0.0;
   int steps_ = 0;
+  int assembledForStep_ = -1;      // steps_ when system_ was last assembled
+  bool keepPreconditioner_ = false; // the next step reuses it (startNextStepFrom)
 };
 
 } // namespace flow

@@ -59,7 +59,7 @@ reference.moment_centre = 0 0 0
 steady.residual_drop = 1e-8
 steady.print_every = 0
 pitching.newton_drop = {args.newton_drop}
-pitching.max_newton = 10
+pitching.max_newton = {args.max_newton}
 run.mode = coupled
 coupling.config = precice-config.xml
 coupling.participant = Fluid
@@ -220,6 +220,7 @@ def main():
     p.add_argument("--impulse-duration", type=float, default=0.01, help="s, length of the half-sine")
     p.add_argument("--deformation", default="two-zone-laplace", help="two-zone-laplace, inverse-distance")
     p.add_argument("--newton-drop", type=float, default=1e-3)
+    p.add_argument("--max-newton", type=int, default=10, help="flow Newton iterations per step at most")
     p.add_argument("--flux", choices=["roe", "jst"], default="jst",
                    help="flow scheme: roe (van Albada limited) or jst (the thesis' scheme type)")
     p.add_argument("--flow-ranks", type=int, default=1, help="MPI ranks of the flow solver")

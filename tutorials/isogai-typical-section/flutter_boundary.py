@@ -3,6 +3,7 @@
 
     flutter_boundary.py [--mach 0.70 0.825 ...] [--mesh thesis] [--jobs 2] [--workdir runs]
     flutter_boundary.py --plot-only results/boundary-warm-start.csv --output images/flutter-boundary.png
+    flutter_boundary.py --keep results/boundary    # also copy the table, the plot and each search's runs
 
 Each search (tools/flutter/tether-flutter search) starts without the answer — from Possio's linear
 flat-plate flutter point up to M 0.8, from the previous Mach number's answer above — and keeps every run
@@ -14,6 +15,7 @@ import argparse
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -72,6 +74,8 @@ def main():
     p.add_argument("--plot-only", metavar="CSV", help="only plot a boundary.csv this script wrote before")
     p.add_argument("--output", default=None, help="the plot's path (default WORKDIR/flutter-boundary.png)")
     p.add_argument("--extra", default="", help="more isogai_case.py options, e.g. '--acceleration iqn-ils'")
+    p.add_argument("--keep", metavar="DIR", help="copy boundary.csv, the plot, and per Mach number the search's "
+                                                 "results.json and flutter.json there (e.g. results/boundary)")
     args = p.parse_args()
     if args.plot_only:
         with open(args.plot_only) as f:
@@ -90,8 +94,10 @@ def main():
             from tether_flutter import possio
             start = possio.flutter_point(min(mach, LINEAR_START_UP_TO), panels=100, samples=80, k_max=0.5,
                                          k_min=0.05, **SECTION)["vstar"]
+            how = f"Possio's flat plate at M {min(mach, LINEAR_START_UP_TO):g}"
         else:
             start = previous
+            how = "the previous Mach number's flutter V*"
         work = os.path.join(args.workdir, f"M{mach:.3f}")
         runner = (f"{os.path.join(HERE, 'isogai_case.py')} --mach {mach} --vstar {{vstar}} --out {{dir}} "
                   f"--mesh {args.mesh} --periods {args.periods} --build {os.path.abspath(args.build)} {args.extra}")
@@ -103,17 +109,34 @@ def main():
             sys.exit(f"flutter search at M {mach} failed (exit {code}); its runs are in {work}")
         with open(os.path.join(work, "flutter.json")) as f:
             result = json.load(f)
-        rows.append((mach, result["flutter_vstar"], result["frequency_hz"], result["runs"], time.time() - started))
+        rows.append({"mach": mach, "flutter_vstar": result["flutter_vstar"], "frequency_hz": result["frequency_hz"],
+                     "runs": result["runs"], "seconds": round(time.time() - started, 1),
+                     "band_low": result["band"][0], "band_high": result["band"][1],
+                     "bracket_low": result["bracket"][0], "bracket_high": result["bracket"][1],
+                     "crossings": len(result["crossings"]), "start": round(start, 6), "start_from": how,
+                     "unconverged_flow_steps": result.get("unconverged_flow_steps", ""),
+                     "newton_fallbacks": result.get("newton_fallbacks", ""),
+                     "estimators_disagree_at": " ".join(f"{v:.4f}" for v in result.get("estimators_disagree_at", []))})
         previous = result["flutter_vstar"]
         print(f"M {mach}: flutter V* {result['flutter_vstar']:.4f}, {result['frequency_hz']:.2f} Hz, "
               f"{result['runs']} runs, {time.time() - started:.0f} s", flush=True)
     with open(os.path.join(args.workdir, "boundary.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["mach", "flutter_vstar", "frequency_hz", "runs", "seconds"])
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
         w.writerows(rows)
-    plot(rows, args.output or os.path.join(args.workdir, "flutter-boundary.png"))
+    picture = args.output or os.path.join(args.workdir, "flutter-boundary.png")
+    plot([(r["mach"], r["flutter_vstar"]) for r in rows], picture)
     print(f"boundary: {len(rows)} Mach numbers in {time.time() - begin:.0f} s; "
-          f"{args.workdir}/boundary.csv, flutter-boundary.png")
+          f"{args.workdir}/boundary.csv, {picture}")
+    if args.keep:
+        os.makedirs(args.keep, exist_ok=True)
+        shutil.copy(os.path.join(args.workdir, "boundary.csv"), args.keep)
+        shutil.copy(picture, args.keep)
+        for r in rows:
+            for name in ("results.json", "flutter.json"):
+                shutil.copy(os.path.join(args.workdir, f"M{r['mach']:.3f}", name),
+                            os.path.join(args.keep, f"M{r['mach']:.3f}-{name}"))
+        print(f"boundary: kept in {args.keep}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Checks of the damping estimators on signals of known damping (run by ctest)."""
+import json
 import math
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -67,6 +69,21 @@ def main():
         print(f"history with a comment line: t {list(t)}, uz {list(x)}")
         if list(t) != [0.1, 0.2] or list(x) != [2.0, 4.0]:
             failures.append(f"read_history with a comment line: {list(t)}, {list(x)}")
+    # The command line's default time column: t for one signal, time for modal coordinates.
+    with tempfile.TemporaryDirectory() as folder:
+        t = np.arange(0, 1.0, 0.002)
+        decaying = np.exp(-0.01 * 2 * math.pi * 10 * t) * np.cos(2 * math.pi * 10 * t)
+        for name, header, extra in (("section.csv", "t,alpha", ["--column", "alpha"]),
+                                    ("modal-history.csv", "# frequencies_hz: 10\ntime,q1", ["--modal", "q*"])):
+            path = os.path.join(folder, name)
+            with open(path, "w") as f:
+                f.write(header + "\n" + "".join(f"{a},{b}\n" for a, b in zip(t, decaying)))
+            tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tether-flutter")
+            run = subprocess.run([sys.executable, tool, "damping", path] + extra, capture_output=True, text=True)
+            zeta = json.loads(run.stdout)["zeta"] if run.returncode == 0 else math.nan
+            print(f"tether-flutter damping {name} {' '.join(extra)}: zeta {zeta:+.5f} (expected +0.01)")
+            if not abs(zeta - 0.01) < 1e-3:
+                failures.append(f"command line on {name}: exit {run.returncode}, {run.stderr[-300:]}")
     if failures:
         sys.exit("\n".join(failures))
     print("damping estimators: all checks passed")

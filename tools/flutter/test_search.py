@@ -66,14 +66,17 @@ def write_modal(folder, t, q, frequencies):
             f.write(f"{t[k]:.6f}," + ",".join(f"{v:.9e}" for v in row) + "\n")
 
 
-def respond(case, vstar, folder, duration=None, fail_above=None):
+def respond(case, vstar, folder, duration=None, fail_above=None, blow_up=False):
     os.makedirs(folder, exist_ok=True)
     dt = 1e-3
     if case == "curved":
         frequency = frequency_of(vstar)
         fails = fail_above is not None and vstar > fail_above
-        t = np.arange(0, (5 if fails else 8) / frequency, dt)
+        t = np.arange(0, (5 if fails and not blow_up else 8) / frequency, dt)
         x = oscillation(t, zeta(vstar), frequency)
+        if fails and blow_up:  # the last excursion before the failure, far outside the linear range
+            k = int(0.15 * len(x))
+            x[-k:] = x[-k] - 40 * np.max(np.abs(x)) * np.linspace(0, 1, k)
         with open(os.path.join(folder, "section.csv"), "w") as f:
             f.write("t,alpha\n")
             for a, b in zip(t, x):
@@ -145,6 +148,13 @@ def check_curved(root, failures):
           f"{log.count('counted as divergent')} failed run(s) counted as divergent")
     if not lo < FLUTTER < hi or "counted as divergent" not in log:
         failures.append(f"a divergent run that failed stopped or misled the search:\n{log}")
+    # ... also when the last excursion before the failure hides the growth from the estimators
+    result, log = search(os.path.join(root, "runaway-blow-up"), ["--start", "0.5", "--factor", "1.1", "--jobs", "2"],
+                         extra_runner="--fail-above 0.64 --blow-up", expect_failure=True)
+    print(f"runs above V* 0.64 fail after a blow-up: exit {result}, "
+          f"{log.count('counted as divergent')} failed run(s) counted as divergent")
+    if result != 0 or "counted as divergent" not in log:
+        failures.append(f"a divergent run that blew up before it failed stopped the search:\n{log}")
     code, log = search(os.path.join(root, "damped-failure"), ["--start", "0.5", "--jobs", "2"], extra_runner="--fail-above 0.52",
                        expect_failure=True)
     if code == 0 or "does not show a runaway" not in log:
@@ -203,12 +213,13 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--respond", nargs="+", metavar="CASE VSTAR DIR [DURATION]")
     p.add_argument("--fail-above", type=float)
+    p.add_argument("--blow-up", action="store_true", help="with --fail-above: a huge last excursion before failing")
     p.add_argument("--scale", type=float, default=1.0, help="respond at V* as the case does at V*/scale")
     args = p.parse_args()
     if args.respond:
         case, vstar, folder = args.respond[:3]
         respond(case, float(vstar) / args.scale, folder, args.respond[3] if len(args.respond) > 3 else None,
-                args.fail_above)
+                args.fail_above, args.blow_up)
         return
     failures = []
     with tempfile.TemporaryDirectory() as root:

@@ -42,8 +42,11 @@ def modal_weights(path, channels):
 
 def analyse(path, options):
     """The run's result: zeta, zeta_band, frequency, mode, cycles, estimators_disagree, modes."""
+    before = getattr(options, "before", None)  # the record's end, s (None: all of it)
     if getattr(options, "modal", None):
         t, q, channels = read_columns(path, [options.modal], options.after, options.time_column)
+        if before is not None:
+            t, q = t[t < before], q[t < before]
         weights, labels, frequencies = modal_weights(path, channels)
         limit = options.max_frequency or (1.5 * max(frequencies) if frequencies else math.inf)
         modes = modal_damping(t, q, weights, max_frequency=limit, labels=labels or channels)
@@ -63,6 +66,8 @@ def analyse(path, options):
                 "log_decrement_zeta": critical["log_decrement_zeta"], "modes": modes,
                 "peaks": int(critical["cycles"])}
     t, x = read_history(path, options.column, options.after, options.time_column)
+    if before is not None:
+        t, x = t[t < before], x[t < before]
     r = damping(t, x, getattr(options, "pencil_modes", 4))
     band = sorted([r["zeta"], r["log_decrement_zeta"]]) if not math.isnan(r["log_decrement_zeta"]) else [r["zeta"]] * 2
     r.update({"zeta_band": band, "mode": options.column, "cycles": r["frequency"] * (t[-1] - t[0]),

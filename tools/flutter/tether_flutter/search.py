@@ -150,8 +150,23 @@ class Search:
             result = self.analyse(folder)
         except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
             raise RuntimeError(reason + " (and it left no history to read)") from None
-        second = result.get("log_decrement_zeta")
-        grew = result["zeta"] < 0 and (second is None or second < 0) and result["peaks"] >= RUNAWAY_PEAKS
+        grew = self.grown(result)
+        # The last excursion before a failure is far outside the linear range (Isogai M 0.70 at
+        # V* 1.73: alpha from 12 to 63 degrees in one cycle) and can hide the growth before it
+        # from the estimators: the record without its last fifth, or its last two fifths, then.
+        for share in (0.8, 0.6):
+            if grew:
+                break
+            end = self.record_end(folder)
+            if end is not None:
+                cut = self.args.after + share * (end - self.args.after)
+                try:
+                    shorter = analyse(os.path.join(folder, self.args.history),
+                                      argparse.Namespace(**dict(vars(self.args), before=cut)))
+                except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
+                    continue
+                if self.grown(shorter):
+                    grew, result = True, dict(shorter, record_cut_at=cut)
         if not grew:
             raise RuntimeError(f"{reason} (its history, {result['peaks']} peaks, zeta {result['zeta']:+.5f}, "
                                "does not show a runaway)")
@@ -159,6 +174,22 @@ class Search:
               f"(zeta {result['zeta']:+.5f} over {result['peaks']} peaks): counted as divergent", flush=True)
         result["runaway"] = True
         return result
+
+    @staticmethod
+    def grown(result):
+        """Both estimators negative over RUNAWAY_PEAKS peaks (the log decrement may be missing)."""
+        second = result.get("log_decrement_zeta")
+        return result["zeta"] < 0 and (second is None or second < 0) and result["peaks"] >= RUNAWAY_PEAKS
+
+    def record_end(self, folder):
+        """The last time in the run's history, or None."""
+        try:
+            with open(os.path.join(folder, self.args.history)) as f:
+                rows = [line.split(",") for line in f if line.strip() and not line.startswith("#")]
+            column = [h.strip() for h in rows[0]].index(self.args.time_column)
+            return max(float(r[column]) for r in rows[1:] if len(r) == len(rows[0]))
+        except (OSError, IndexError, ValueError):
+            return None
 
     def long_enough(self, key, r):
         """The same V* again with a longer record if the measured mode had too few cycles."""

@@ -27,8 +27,7 @@ MACH = (0.70, 0.75, 0.80, 0.825, 0.85, 0.875, 0.88, 0.89, 0.90)
 # from the previous Mach number's answer.
 LINEAR_START_UP_TO = 0.8
 THESIS = [(0.70, 1.23), (0.825, 0.682), (0.875, 0.52)]
-RELEASE = 3 * 0.0628318530718 + 1e-3  # three forced plunge periods (2 pi / 100 rad/s each)
-from isogai_case import SECTION  # noqa: E402  (Isogai case A)
+from isogai_case import RELEASE, SECTION  # noqa: E402  (Isogai case A)
 LINEAR_MACH = (0.6, 0.65, 0.7, 0.75, 0.8)
 
 

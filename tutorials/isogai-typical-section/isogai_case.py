@@ -26,6 +26,9 @@ SEMICHORD, OMEGA_ALPHA, MASS_RATIO, DENSITY = 0.5, 100.0, 60.0, 1.0
 # Case A's non-dimensional section (a, x_alpha in semichords), in the keywords of tools/flutter's
 # linear solvers; the tutorial's other scripts take it from here.
 SECTION = dict(mass_ratio=MASS_RATIO, a=-2.0, x_alpha=1.8, r_alpha2=3.48, frequency_ratio=1.0)
+# The release after the default forced start (three plunge periods of 2 pi / omega_h), with a
+# millisecond's margin: the damping is measured from here on.
+RELEASE = 3 * 2 * math.pi / OMEGA_ALPHA + 1e-3
 
 
 def scaled_airfoil(path, thickness, folder):

@@ -14,8 +14,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 from tether_flutter.damping import damping, read_history  # noqa: E402
+from isogai_case import RELEASE  # noqa: E402
 
-RELEASE = 3 * 0.0628318530718 + 1e-3  # three forced plunge periods (2 pi / 100 rad/s each)
 
 
 def response(vstar, options, build, workdir):

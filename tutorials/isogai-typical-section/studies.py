@@ -14,6 +14,7 @@ draws, from its straddling pairs and the searches already in results/.
 import argparse
 import concurrent.futures
 import csv
+import hashlib
 import json
 import math
 import os
@@ -24,7 +25,7 @@ import time
 
 import numpy as np
 
-from isogai_case import SECTION
+from isogai_case import RELEASE, SECTION
 from tether_flutter import possio
 from tether_flutter.damping import damping, read_history
 from tether_flutter.runs import RunFailed, read_run_summary, run_once
@@ -32,7 +33,6 @@ from tether_flutter.tracking import crossings
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
-RELEASE = 3 * 2 * math.pi / 100 + 1e-3  # three forced plunge periods of 2 pi / omega_h
 
 # (label, Mach, V*, isogai_case.py options); `analysis` keys per row: after (s), max_alpha_deg.
 M0825 = (0.825, 0.589)  # the 2-sub-iteration flutter point at M 0.825 (results/boundary-warm-start.csv)
@@ -134,8 +134,17 @@ BOUNDARY = "boundary-warm-start.csv"  # the 10 % rows at M 0.70 and 0.825
 
 
 def slug(mach, vstar, options):
+    """A readable folder name of the response; a long one cut short, with a hash of the whole."""
     text = f"M{mach}-V{vstar}" + ("-" + options.strip() if options.strip() else "")
-    return re.sub(r"[^A-Za-z0-9.=-]+", "_", text.replace("--", "").replace(" ", "_"))[:150]
+    name = re.sub(r"[^A-Za-z0-9.=-]+", "_", text.replace("--", "").replace(" ", "_"))
+    return name if len(name) <= 120 else name[:110] + "-" + hashlib.sha1(text.encode()).hexdigest()[:9]
+
+
+def rows_of(name):
+    """The study's responses: label, Mach, V*, isogai_case.py options (the common ones first), analysis."""
+    study = STUDIES[name]
+    return [dict(label=r[0], mach=r[1], vstar=r[2], options=(study["common"] + " " + r[3]).strip(),
+                 analysis=r[4] if len(r) > 4 else {}) for r in study["runs"]]
 
 
 def response(args, mach, vstar, options):
@@ -163,8 +172,7 @@ def analyse(folder, after=RELEASE, max_alpha_deg=None):
 
 def run_study(args, name):
     study = STUDIES[name]
-    rows = [dict(label=r[0], mach=r[1], vstar=r[2], options=(study["common"] + " " + r[3]).strip(),
-                 analysis=r[4] if len(r) > 4 else {}) for r in study["runs"]]
+    rows = rows_of(name)
     # A response analysed twice (other record windows) runs once.
     keys = list(dict.fromkeys((r["mach"], r["vstar"], r["options"]) for r in rows))
     print(f"{name}: {len(keys)} responses", flush=True)
@@ -267,8 +275,8 @@ def main():
     if args.list:
         for name in names:
             print(f"{name}: {STUDIES[name]['about']}")
-            for r in STUDIES[name]["runs"]:
-                print(f"    M {r[1]} V* {r[2]} {r[0]}: {(STUDIES[name]['common'] + ' ' + r[3]).strip()}")
+            for r in rows_of(name):
+                print(f"    M {r['mach']} V* {r['vstar']} {r['label']}: {r['options']}")
         return
     for name in names:
         table = run_study(args, name)

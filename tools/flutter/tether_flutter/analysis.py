@@ -64,13 +64,14 @@ def analyse(path, options):
                 "record_frequency": slowest["frequency"], "cycles": slowest["cycles"],
                 "estimators_disagree": critical["estimators_disagree"],
                 "log_decrement_zeta": critical["log_decrement_zeta"], "modes": modes,
-                "peaks": int(critical["cycles"])}
+                "peaks": int(critical["cycles"]), "record_end": float(t[-1])}
     t, x = read_history(path, options.column, options.after, options.time_column)
     if before is not None:
         t, x = t[t < before], x[t < before]
     r = damping(t, x, getattr(options, "pencil_modes", 4))
     band = sorted([r["zeta"], r["log_decrement_zeta"]]) if not math.isnan(r["log_decrement_zeta"]) else [r["zeta"]] * 2
     r.update({"zeta_band": band, "mode": options.column, "cycles": r["frequency"] * (t[-1] - t[0]),
+              "record_end": float(t[-1]),
               "record_frequency": r["frequency"], "estimators_disagree": False})
     return r
 

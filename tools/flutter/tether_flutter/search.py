@@ -138,8 +138,10 @@ class Search:
                 result["run_summary"] = json.load(f)
         return key, result
 
-    def analyse(self, folder):
-        return analyse(os.path.join(folder, self.args.history), self.args)
+    def analyse(self, folder, before=None):
+        """The run's damping; `before`: only the record up to this time, s."""
+        options = self.args if before is None else argparse.Namespace(**dict(vars(self.args), before=before))
+        return analyse(os.path.join(folder, self.args.history), options)
 
     def runaway(self, vstar, folder, code):
         """A failed run counts as divergent only if its history already grew clearly (both
@@ -154,19 +156,17 @@ class Search:
         # The last excursion before a failure is far outside the linear range (Isogai M 0.70 at
         # V* 1.73: alpha from 12 to 63 degrees in one cycle) and can hide the growth before it
         # from the estimators: the record without its last fifth, or its last two fifths, then.
+        end = result["record_end"]
         for share in (0.8, 0.6):
             if grew:
                 break
-            end = self.record_end(folder)
-            if end is not None:
-                cut = self.args.after + share * (end - self.args.after)
-                try:
-                    shorter = analyse(os.path.join(folder, self.args.history),
-                                      argparse.Namespace(**dict(vars(self.args), before=cut)))
-                except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
-                    continue
-                if self.grown(shorter):
-                    grew, result = True, dict(shorter, record_cut_at=cut)
+            cut = self.args.after + share * (end - self.args.after)
+            try:
+                shorter = self.analyse(folder, before=cut)
+            except (OSError, ValueError, IndexError, np.linalg.LinAlgError):
+                continue
+            if self.grown(shorter):
+                grew, result = True, dict(shorter, record_cut_at=cut)
         if not grew:
             raise RuntimeError(f"{reason} (its history, {result['peaks']} peaks, zeta {result['zeta']:+.5f}, "
                                "does not show a runaway)")
@@ -180,16 +180,6 @@ class Search:
         """Both estimators negative over RUNAWAY_PEAKS peaks (the log decrement may be missing)."""
         second = result.get("log_decrement_zeta")
         return result["zeta"] < 0 and (second is None or second < 0) and result["peaks"] >= RUNAWAY_PEAKS
-
-    def record_end(self, folder):
-        """The last time in the run's history, or None."""
-        try:
-            with open(os.path.join(folder, self.args.history)) as f:
-                rows = [line.split(",") for line in f if line.strip() and not line.startswith("#")]
-            column = [h.strip() for h in rows[0]].index(self.args.time_column)
-            return max(float(r[column]) for r in rows[1:] if len(r) == len(rows[0]))
-        except (OSError, IndexError, ValueError):
-            return None
 
     def long_enough(self, key, r):
         """The same V* again with a longer record if the measured mode had too few cycles."""

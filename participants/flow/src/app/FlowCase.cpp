@@ -77,7 +77,7 @@ const std::map<std::string, std::string>& flowCaseKeys() {
       {"coupling.pressure", "0.714285714285714"}, // free-stream pressure, Pa (default 1/gamma)
       {"coupling.output_every", "10"},            // windows between VTU snapshots (0: none)
       {"coupling.warm_start", "true"}, // a repeated sub-iteration starts Newton from the last one
-      {"coupling.keep_preconditioner", "true"}, // ... and keeps its preconditioner (warm start only)
+      {"coupling.keep_preconditioner", "true"},   // ... and its preconditioner
       {"deformation.method", "two-zone-laplace"}, // two-zone-laplace, inverse-distance, rigid
       {"deformation.inner_zone", "0"}, // inner-zone distance from the wall, mesh units (0: default)
       {"deformation.tolerance", "1e-10"},

@@ -181,7 +181,7 @@ StepReport UnsteadySolver::step(double dt, const std::vector<Vec3>& newNodes) {
     bool failed = false;
     try {
       // a guess worse than U^n is dropped at once
-      newton(first, reference, false, keepPreconditioner_ && settings_.matrixFree);
+      newton(first, reference, false, keepPreconditioner_);
     } catch (const std::runtime_error&) {
       failed = true;
     }

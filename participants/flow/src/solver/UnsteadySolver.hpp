@@ -90,7 +90,7 @@ private:
   std::vector<double> edgeSwept_, boundarySwept_, previousEdgeSwept_, previousBoundarySwept_;
   double time_ = 0.0, previousDt_ = 0.0;
   int steps_ = 0;
-  int assembledForStep_ = -1;      // steps_ when system_ was last assembled
+  int assembledForStep_ = -1;       // steps_ when system_ was last assembled
   bool keepPreconditioner_ = false; // the next step reuses it (startNextStepFrom)
 };
 

@@ -127,12 +127,18 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
             << r.forces.moment << ',' << r.newtonIterations << ',' << r.linearIterations << ','
             << iterations << ',' << unconverged << ',' << fallbacks << '\n';
     unconverged = fallbacks = 0;
-    char line[200];
+    // An unconverged step says how far its residual got (log10 of the drop), so a stall near
+    // the tolerance can be told from a diverging Newton.
+    char unconvergedNote[80] = "";
+    if (!r.converged)
+      std::snprintf(unconvergedNote, sizeof unconvergedNote,
+                    "  (flow step not converged: log10 drop %.2f)", std::log10(r.residualDrop));
+    char line[240];
     std::snprintf(
         line, sizeof line,
         "coupled window %5d  t %.6g s  CL %9.5f  CM %9.5f  Newton %2d  iterations %2d%s%s\n",
         window, flow.time(), r.forces.lift, r.forces.moment, r.newtonIterations, iterations,
-        r.converged ? "" : "  (flow step not converged)",
+        unconvergedNote,
         r.fellBack ? "  (Newton from the guess failed: restarted from U^n)" : "");
     progress << line << std::flush;
     if (outputEvery > 0 && window % outputEvery == 0)

@@ -138,8 +138,7 @@ void runCoupledFlowCase(const std::string& inputPath, std::ostream& progress, MP
         line, sizeof line,
         "coupled window %5d  t %.6g s  CL %9.5f  CM %9.5f  Newton %2d  iterations %2d%s%s\n",
         window, flow.time(), r.forces.lift, r.forces.moment, r.newtonIterations, iterations,
-        unconvergedNote,
-        r.fellBack ? "  (Newton from the guess failed: restarted from U^n)" : "");
+        unconvergedNote, r.fellBack ? "  (Newton from the guess failed: restarted from U^n)" : "");
     progress << line << std::flush;
     if (outputEvery > 0 && window % outputEvery == 0)
       writeVolumeSolution(setup->outputDirectory + "/coupled-" + std::to_string(window),

@@ -12,3 +12,4 @@ tether_flutter_check(theodorsen test_theodorsen.py 60)      # linear incompressi
 tether_flutter_check(possio test_possio.py 120)             # compressible linear flutter (Possio's kernel)
 tether_flutter_check(doublet_lattice test_doublet_lattice.py 120) # unsteady lattice vs 2D theory
 tether_flutter_check(runs test_runs.py 60)                  # kept runs: cache by command, run summary
+tether_flutter_check(rom test_rom.py 120)                   # ROM: identification, coupled roots, Theodorsen section

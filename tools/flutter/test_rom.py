@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""Checks of the reduced-order flutter analysis (rom_identify, rom_flutter) on systems of known answer.
+
+1. identification: a random stable discrete system (order 6, two inputs, two outputs, a direct
+   term) is recovered from its forced responses: the same GAF at every frequency, the same poles;
+2. the structure alone: the coupled step at zero density has the structure's own roots exactly;
+3. the typical section of Hodges & Pierce (2002, sec. 5.6) in incompressible flow: its forces from
+   Theodorsen's theory with R. T. Jones' two lags, stepped in time as a flow solver would (BDF2
+   derivatives of the motion), are identified from two forced-motion records and the ROM's flutter
+   point is held against tether_flutter.theodorsen's exact roots of the same theory (p method); the
+   p-k iteration on the ROM's GAF has the same flutter point (it is exact at zero damping); the
+   ARX order is 8 because the stepped forces need it (a common denominator of degree 4 times the
+   3-step acceleration stencil: input lags up to 7);
+4. a quasi-steady coupling against the continuous system's own eigenvalues (no time step).
+Exits non-zero on a failed check.
+"""
+import math
+import sys
+
+import numpy as np
+
+from tether_flutter import rom_flutter, rom_identify, theodorsen
+
+failures = []
+
+
+def check(name, ok, detail):
+    print(f"{'ok  ' if ok else 'FAIL'} {name}: {detail}")
+    if not ok:
+        failures.append(name)
+
+
+def smooth_noise(rng, n, width=5):
+    kernel = np.ones(width) / width
+    return np.convolve(rng.standard_normal(n + width), kernel, mode="valid")[:n]
+
+
+def random_system(rng, order, inputs, outputs):
+    poles = 0.95 * np.exp(1j * rng.uniform(0.05, 1.0, order // 2))
+    A = np.zeros((order, order))
+    for k, p in enumerate(poles):  # real 2x2 blocks of the complex pairs
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[p.real, p.imag], [-p.imag, p.real]]
+    T = rng.standard_normal((order, order))
+    A = T @ A @ np.linalg.inv(T)
+    return rom_identify.AeroModel(A, rng.standard_normal((order, inputs)), rng.standard_normal((outputs, order)),
+                                  rng.standard_normal((outputs, inputs)), dt=0.01, density=1.0)
+
+
+def check_identification():
+    rng = np.random.default_rng(7)
+    truth = random_system(rng, 6, 2, 2)
+    records = []
+    for j in range(2):  # one input per record
+        u = np.zeros((600, 2))
+        u[:, j] = smooth_noise(rng, 600)
+        records.append((u, truth.simulate(u)))
+    model = rom_identify.identify(records, dt=0.01, density=1.0, arx_order=5, tolerance=1e-8)
+    worst = max(np.abs(model.gaf(f) - truth.gaf(f)).max() / np.abs(truth.gaf(f)).max()
+                for f in np.linspace(0.0, 49.0, 50))
+    poles = np.sort_complex(np.linalg.eigvals(model.A))
+    true_poles = np.sort_complex(np.linalg.eigvals(truth.A))
+    check("identification order", model.order == 6, f"ERA order {model.order} (6)")
+    if model.order == 6:
+        check("identification poles", np.allclose(poles, true_poles, atol=1e-7),
+              f"largest pole error {np.abs(poles - true_poles).max():.1e}")
+    check("identification GAF", worst < 1e-6, f"largest relative GAF error {worst:.1e}, simulation error "
+          f"{model.fit_error:.1e}")
+
+
+def check_structure_alone():
+    structure = rom_flutter.Structure.modal([9.6, 37.7], damping=[0.01, 0.02])
+    quiet = rom_identify.AeroModel(np.zeros((1, 1)), np.zeros((1, 2)), np.zeros((2, 1)), np.zeros((2, 2)),
+                                   dt=0.002, density=1.0)
+    found = sorted(rom_flutter.roots(quiet, structure, 1.0), key=lambda r: r[0].imag)
+    frequencies = [r[0].imag / (2 * math.pi * math.sqrt(1 - z * z)) for r, z in zip(found, (0.01, 0.02))]
+    zetas = [-r[0].real / abs(r[0]) for r in found]
+    check("structure alone", np.allclose(frequencies, [9.6, 37.7], rtol=1e-10) and
+          np.allclose(zetas, [0.01, 0.02], rtol=1e-9), f"f {frequencies}, zeta {zetas}")
+
+
+class TheodorsenSection:
+    """Forces [-L, M_alpha] per unit span on a section moving in h (down) and alpha (nose up),
+    Theodorsen's theory with Jones' lags (BAH eqs. 5-308/309), time-stepped with BDF2 derivatives
+    and BDF2 lag states, at density `density`."""
+
+    def __init__(self, b, a, speed, density, dt):
+        self.b, self.a, self.U, self.rho, self.dt = b, a, speed, density, dt
+
+    def simulate(self, u):
+        b, a, U, rho, dt = self.b, self.a, self.U, self.rho, self.dt
+        n = len(u)
+        padded = np.vstack([np.zeros((3, 2)), u])
+        d1 = lambda k: (3 * padded[k] - 4 * padded[k - 1] + padded[k - 2]) / (2 * dt)
+        d2 = lambda k: (2 * padded[k] - 5 * padded[k - 1] + 4 * padded[k - 2] - padded[k - 3]) / dt ** 2
+        lags = [[0.0, 0.0, 0.0] for _ in theodorsen.JONES_LAGS]  # z_{k}, z_{k-1}, z_{k-2}
+        out = np.zeros((n, 2))
+        for k in range(3, n + 3):
+            (h, alpha), (hd, ad), (hdd, add) = padded[k], d1(k), d2(k)
+            w = hd + U * alpha + b * (0.5 - a) * ad  # 3/4-chord downwash
+            cw = (1 - sum(c for c, _ in theodorsen.JONES_LAGS)) * w
+            for state, (weight, beta) in zip(lags, theodorsen.JONES_LAGS):
+                rate = U / b * beta  # z' = rate (w - z), BDF2
+                z = (4 * state[0] - state[1] + 2 * dt * rate * w) / (3 + 2 * dt * rate)
+                state[:] = [z, state[0], state[1]]
+                cw += weight * z
+            lift = math.pi * rho * b * b * (hdd + U * ad - b * a * add) + 2 * math.pi * rho * U * b * cw
+            moment = (math.pi * rho * b * b * (b * a * hdd - U * b * (0.5 - a) * ad - b * b * (0.125 + a * a) * add)
+                      + 2 * math.pi * rho * U * b * b * (a + 0.5) * cw)
+            out[k - 3] = [-lift, moment]
+        return out
+
+
+def fixed_speed_flutter(reduced_speed, **section):
+    """Theodorsen-Jones flutter at fixed U / (b omega_alpha), the density (mu) varying with V*:
+    mu = (reduced_speed / V*)^2, as in a density sweep."""
+    damping = lambda v: theodorsen.least_damping(v, mass_ratio=(reduced_speed / v) ** 2, **section)
+    low = 0.2
+    high = low
+    while damping(high)[0] > 0:
+        low, high = high, high + 0.01
+    while high - low > 1e-9:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if damping(middle)[0] > 0 else (low, middle)
+    return {"vstar": 0.5 * (low + high), "frequency_ratio_to_alpha": damping(0.5 * (low + high))[1]}
+
+
+def check_typical_section():
+    mu, a, x_alpha, r2, ratio = 20.0, -0.2, 0.1, 6 / 25, 0.4  # Hodges & Pierce sec. 5.6
+    b, omega_alpha, speed, rho_ref, dt = 0.5, 40.0, 50.0, 1.0, 0.0005
+    mass = mu * math.pi * 1.225 * b * b  # mu = 20 at sea-level density
+    S, I = mass * x_alpha * b, mass * r2 * b * b
+    structure = rom_flutter.Structure([[mass, S], [S, I]], np.diag([mass * (ratio * omega_alpha) ** 2,
+                                                                     I * omega_alpha ** 2]))
+    vstar_ref = speed / (b * omega_alpha * math.sqrt(mass / (math.pi * rho_ref * b * b)))
+    flow = TheodorsenSection(b, a, speed, rho_ref, dt)
+    rng = np.random.default_rng(3)
+    records = []
+    for j, scale in enumerate((0.01 * b, 0.01)):  # h, alpha: one per record
+        u = np.zeros((3000, 2))
+        u[:, j] = scale * smooth_noise(rng, 3000, width=20)
+        records.append((u, flow.simulate(u)))
+    model = rom_identify.identify(records, dt=dt, density=rho_ref, arx_order=8, tolerance=1e-9)
+    exact = fixed_speed_flutter(speed / (b * omega_alpha), a=a, x_alpha=x_alpha, r_alpha2=r2, frequency_ratio=ratio)
+    rom = rom_flutter.flutter_point(model, structure, vstar_ref, vmax=1.0)
+    check("section ROM order and fit", model.fit_error < 1e-5, f"order {model.order}, simulation error "
+          f"{model.fit_error:.1e}")
+    if rom is None:
+        check("section flutter", False, "no crossing below V* 1")
+        return
+    frequency = rom["frequency"] * 2 * math.pi / omega_alpha
+    error = rom["vstar"] / exact["vstar"] - 1
+    check("section flutter V*", abs(error) < 2e-3 and abs(frequency / exact["frequency_ratio_to_alpha"] - 1) < 2e-3,
+          f"ROM V* {rom['vstar']:.5f} at {frequency:.4f} w_a, Theodorsen-Jones {exact['vstar']:.5f} at "
+          f"{exact['frequency_ratio_to_alpha']:.4f} w_a ({100 * error:+.3f} %), {rom['branch']}")
+    pk = rom_flutter.p_k(model, structure, vstar_ref, rom["vstar"])
+    least = min(pk, key=lambda m: m["zeta"])
+    check("section p-k at the ROM's flutter point", abs(least["zeta"]) < 2e-4 and
+          abs(least["frequency"] / rom["frequency"] - 1) < 1e-3,
+          f"p-k zeta {least['zeta']:+.2e} at {least['frequency']:.4f} Hz (state space {rom['frequency']:.4f} Hz)")
+
+
+def check_quasi_steady():
+    # q'' + C q' + K q = s D q, D = d [[0, 1], [-1, 0]]: undamped, the frequencies coalesce where
+    # s d = (w2^2 - w1^2) / 2; with a little structural damping the onset is found here from the
+    # continuous system's eigenvalues directly (no time step), to hold the discrete coupling against
+    f1, f2, d, dt = 2.0, 3.0, 100.0, 1e-4
+    w1, w2 = 2 * math.pi * f1, 2 * math.pi * f2
+    structure = rom_flutter.Structure.modal([f1, f2], damping=[1e-3, 1e-3])
+    D = d * np.array([[0.0, 1.0], [-1.0, 0.0]])
+    model = rom_identify.AeroModel(np.zeros((1, 1)), np.zeros((1, 2)), np.zeros((2, 1)), D, dt=dt, density=1.0)
+
+    def continuous_damping(vstar):
+        A = np.block([[np.zeros((2, 2)), np.eye(2)], [-(structure.K - vstar ** 2 * D), -structure.C]])
+        lam = np.linalg.eigvals(A)
+        return min(-l.real / abs(l) for l in lam if l.imag > 0)
+
+    low, high = 0.5, 1.5
+    while high - low > 1e-10:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if continuous_damping(middle) > 0 else (low, middle)
+    undamped = math.sqrt((w2 ** 2 - w1 ** 2) / (2 * d))  # reference_vstar 1: s = V*^2
+    found = rom_flutter.flutter_point(model, structure, 1.0, vmax=1.5)
+    ok = found is not None and abs(found["vstar"] / low - 1) < 1e-4
+    check("quasi-steady coupling", ok, f"V* {found and found['vstar']:.6f}, continuous {low:.6f} "
+          f"(undamped coalescence {undamped:.6f})")
+
+
+def main():
+    check_identification()
+    check_structure_alone()
+    check_quasi_steady()
+    check_typical_section()
+    if failures:
+        sys.exit("failed: " + ", ".join(failures))
+    print("rom: all checks passed")
+
+
+if __name__ == "__main__":
+    main()

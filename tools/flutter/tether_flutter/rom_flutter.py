@@ -1,0 +1,199 @@
+"""Flutter of a modal structure with an identified aerodynamic model (rom_identify.AeroModel).
+
+The structure is M q'' + C_s q' + K q = f (its own modes, or any coordinates the model's inputs
+are), f = (rho / rho_ref) y with y the aerodynamic model's output.
+The two are coupled at the model's step dt: the structure exactly for a force linear over each
+step (first-order hold: x_{k+1} = Phi x_k + Gamma_0 f_k + Gamma_1 f_{k+1}, from the matrix
+exponential of the augmented system; Franklin, Powell & Workman, "Digital Control of Dynamic
+Systems", sec. 6.3), the force at k+1 from the model at k+1 (as in an implicit coupling). The
+coupled system's eigenvalues z give s = ln(z) / dt, zeta = -Re s / |s|, f = Im s / (2 pi).
+
+At fixed Mach number and speed the density sets V* (V* proportional to sqrt(rho); the
+experiment's sweep), so V* = V*_ref sqrt(rho / rho_ref), V*_ref the records' own.
+
+Every structural mode's root is followed from zero density (where it is the mode itself) up in V*
+by continuity of the eigenvalue and of its shape (the q part of the eigenvector): the V-g and V-f
+branches are modes, named after the structural mode they start from.
+
+p_k() solves the same structure with the model's GAF at real frequencies (Q(i omega) of the
+discrete model) by the p-k iteration (Hassig 1971, J. Aircraft 8(11)): exact where the damping
+is zero, so its flutter point is a check on the state-space one.
+"""
+import numpy as np
+from scipy.linalg import expm
+
+from .modal import mac
+
+
+class Structure:
+    """M q'' + C q' + K q = f in the coordinates the aerodynamic model's inputs are (modal
+    coordinates, or h and alpha of a section)."""
+
+    def __init__(self, M, K, C=None):
+        self.M, self.K = np.atleast_2d(np.asarray(M, dtype=float)), np.atleast_2d(np.asarray(K, dtype=float))
+        self.C = np.zeros_like(self.M) if C is None else np.atleast_2d(np.asarray(C, dtype=float))
+
+    @classmethod
+    def modal(cls, frequencies_hz, masses=None, damping=None):
+        """Uncoupled modes: generalized masses (1: mass-normalized), frequencies, damping ratios."""
+        omega = 2 * np.pi * np.asarray(frequencies_hz, dtype=float)
+        m = np.ones(len(omega)) if masses is None else np.asarray(masses, dtype=float)
+        zeta = np.zeros(len(omega)) if damping is None else np.asarray(damping, dtype=float)
+        return cls(np.diag(m), np.diag(m * omega ** 2), np.diag(2 * m * zeta * omega))
+
+    @property
+    def size(self):
+        return len(self.M)
+
+    def continuous(self):
+        """(A_c, B_c) of the state [q, q'] with the force as input."""
+        n = self.size
+        Minv = np.linalg.inv(self.M)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ self.K, -Minv @ self.C]])
+        B = np.vstack([np.zeros((n, n)), Minv])
+        return A, B
+
+    def modes(self):
+        """[(s, shape)] of the structure alone, Im s > 0, by frequency."""
+        lam, vectors = np.linalg.eig(self.continuous()[0])
+        found = [(lam[k], vectors[:self.size, k]) for k in range(len(lam)) if lam[k].imag > 0]
+        return sorted(found, key=lambda r: r[0].imag)
+
+
+def first_order_hold(structure, dt):
+    """(Phi, Gamma_0, Gamma_1): the exact step of the structure for a force linear over it."""
+    Ac, Bc = structure.continuous()
+    ns, nf = Bc.shape
+    # exp of [[A, B, 0], [0, 0, I/dt], [0, 0, 0]] dt holds Phi, Gamma_0 + Gamma_1 and Gamma_1
+    big = np.zeros((ns + 2 * nf, ns + 2 * nf))
+    big[:ns, :ns] = Ac * dt
+    big[:ns, ns:ns + nf] = Bc * dt
+    big[ns:ns + nf, ns + nf:] = np.eye(nf)
+    E = expm(big)
+    phi, gamma_sum, gamma_1 = E[:ns, :ns], E[:ns, ns:ns + nf], E[:ns, ns + nf:]
+    return phi, gamma_sum - gamma_1, gamma_1
+
+
+def coupled_matrix(model, structure, density_ratio):
+    """The one-step matrix of [q, q', x] of the structure and the model at rho / rho_ref."""
+    n, r = structure.size, model.order
+    if model.B.shape[1] != n or model.C.shape[0] != n:
+        raise ValueError(f"the aerodynamic model has {model.B.shape[1]} inputs and {model.C.shape[0]} "
+                         f"outputs; the structure has {n} modes")
+    phi, g0, g1 = first_order_hold(structure, model.dt)
+    E = np.hstack([np.eye(n), np.zeros((n, n))])  # q from [q, q']
+    C, D = density_ratio * model.C, density_ratio * model.D
+    # x_{k+1} = A x_k + B q_k; xi_{k+1} (I - G1 D E) = (Phi + G0 D E + G1 C B E) xi_k + (G0 C + G1 C A) x_k
+    left = np.eye(2 * n) - g1 @ D @ E
+    xi_xi = np.linalg.solve(left, phi + g0 @ D @ E + g1 @ C @ model.B @ E)
+    xi_x = np.linalg.solve(left, g0 @ C + g1 @ C @ model.A)
+    top = np.hstack([xi_xi, xi_x])
+    bottom = np.hstack([model.B @ E, model.A])
+    return np.vstack([top, bottom])
+
+
+def roots(model, structure, density_ratio):
+    """[(s [1/s], q part of the eigenvector)] of the coupled system, oscillatory roots only (Im s > 0)."""
+    z, vectors = np.linalg.eig(coupled_matrix(model, structure, density_ratio))
+    out = []
+    for k, zk in enumerate(z):
+        if abs(zk) == 0:
+            continue
+        s = np.log(zk) / model.dt
+        if s.imag > 0:
+            out.append((s, vectors[:structure.size, k]))
+    return out
+
+
+def _describe(s, shape):
+    return {"zeta": float(-s.real / abs(s)), "frequency": float(s.imag / (2 * np.pi)), "s": s,
+            "shape": [(float(c.real), float(c.imag)) for c in shape / (np.linalg.norm(shape) or 1.0)]}
+
+
+def _closest(candidates, s, shape):
+    """Index of the candidate root continuing (s, shape): near in s, alike in shape."""
+    def distance(c):
+        cs, cshape = c
+        return abs(cs - s) / abs(s) + (1.0 - mac(cshape, shape))
+    return min(range(len(candidates)), key=lambda k: distance(candidates[k]))
+
+
+def sweep(model, structure, reference_vstar, vstars):
+    """V-g/V-f branches [{name, points: [(vstar, {zeta, frequency, shape, s})]}] over increasing vstars."""
+    vstars = sorted(vstars)
+    current = structure.modes()
+    branches = [{"name": f"mode {j + 1}", "points": []} for j in range(structure.size)]
+    # small steps from zero density so no root jumps to a neighbour between two V*
+    path = sorted(set(np.linspace(0.0, vstars[-1], 400)[1:]) | set(vstars))
+    wanted = set(vstars)
+    for v in path:
+        found = roots(model, structure, (v / reference_vstar) ** 2)
+        taken = set()
+        for j in range(structure.size):
+            free = [k for k in range(len(found)) if k not in taken]
+            if not free:
+                break
+            k = free[_closest([found[i] for i in free], *current[j])]
+            taken.add(k)
+            current[j] = found[k]
+            if v in wanted:
+                branches[j]["points"].append((v, _describe(*found[k])))
+    return branches
+
+
+def flutter_point(model, structure, reference_vstar, vmax, steps=200, tolerance=1e-6):
+    """The lowest V* (to tolerance, relative) where a branch's damping crosses zero below vmax:
+    {vstar, frequency, branch, crossings: every crossing seen} or None."""
+    grid = list(np.linspace(vmax / steps, vmax, steps))
+    seen = []
+    for branch in sweep(model, structure, reference_vstar, grid):
+        points = branch["points"]
+        for (v0, m0), (v1, m1) in zip(points, points[1:]):
+            if m0["zeta"] > 0 >= m1["zeta"]:
+                seen.append({"branch": branch["name"], "bracket": [v0, v1]})
+    if not seen:
+        return None
+    for crossing in seen:
+        crossing.update(_refine(model, structure, reference_vstar, crossing, tolerance))
+    seen.sort(key=lambda c: c["vstar"])
+    first = seen[0]
+    return {"vstar": first["vstar"], "frequency": first["frequency"], "branch": first["branch"],
+            "crossings": seen}
+
+
+def _refine(model, structure, reference_vstar, crossing, tolerance):
+    lo, hi = crossing["bracket"]
+    index = int(crossing["branch"].split()[-1]) - 1
+    while hi - lo > tolerance * hi:
+        middle = 0.5 * (lo + hi)
+        point = dict(sweep(model, structure, reference_vstar, [lo, middle])[index]["points"])[middle]
+        if point["zeta"] > 0:
+            lo = middle
+        else:
+            hi = middle
+    v = 0.5 * (lo + hi)
+    point = dict(sweep(model, structure, reference_vstar, [v])[index]["points"])[v]
+    return {"vstar": v, "frequency": point["frequency"]}
+
+
+def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-10):
+    """Every mode's (zeta, frequency Hz) at vstar by the p-k iteration on the model's GAF."""
+    n = structure.size
+    ratio = (vstar / reference_vstar) ** 2
+    Minv, K, Cs = np.linalg.inv(structure.M), structure.K, structure.C
+    out = []
+    for s0, shape in structure.modes():
+        omega = abs(s0)
+        for _ in range(iterations):
+            Q = ratio * model.gaf(omega / (2 * np.pi))
+            companion = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ (K - Q), -Minv @ Cs]])
+            p, vectors = np.linalg.eig(companion)
+            candidates = [(p[k], vectors[:n, k]) for k in range(2 * n) if p[k].imag > 0]
+            k = _closest(candidates, complex(0.0, omega), shape)
+            root, shape = candidates[k]
+            if abs(root.imag - omega) <= tolerance * omega:
+                omega = root.imag
+                break
+            omega = root.imag
+        out.append({"zeta": float(-root.real / abs(root)), "frequency": float(root.imag / (2 * np.pi))})
+    return out

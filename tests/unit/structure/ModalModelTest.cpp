@@ -1,7 +1,8 @@
 // The modal structural model: Yates' AGARD 445.6 mode table (units, known values), the diagonal
 // modal system's free vibration against each mode's frequency (period from zero crossings, within
 // the integrators' period error, which must fall with dt²), the virtual work of the load
-// projection, the CSV mode table round trip and the modal input file's error messages.
+// projection, the CSV mode table round trip, the modal input file's error messages and the
+// prescribed motion (forced.*) that identifies the aerodynamic forces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "dynamics/TimeIntegrator.hpp"
+#include "modal/ModalExcitation.hpp"
 #include "modal/ModalInput.hpp"
 #include "modal/ModeSet.hpp"
 #include "modal/ModeTableCsv.hpp"
@@ -434,6 +436,93 @@ TEST(ModalInput, ErrorsNameTheLine) {
     else
       EXPECT_NE(message.find("bad.in: '"), std::string::npos)
           << message; // a missing key has no line
+  }
+}
+
+// ---------------------------------------------------------------------------- prescribed motion
+
+TEST(ModalExcitation, PulseRisesToItsPeakAndReturnsToRest) {
+  ModalExcitation e;
+  e.signal = ExcitationSignal::pulse;
+  e.modes = {1};
+  e.amplitude = 0.02;
+  e.width = 0.04;
+  e.start = 0.01;
+  EXPECT_EQ(e.at(0.005, 3), Vector::Zero(3));
+  EXPECT_NEAR(e.at(0.03, 3)(1), 0.02, 1e-15);     // the middle of the pulse
+  EXPECT_EQ(e.at(0.03, 3)(0), 0.0);               // the other modes stay put
+  EXPECT_NEAR(e.at(0.0499999, 3)(1), 0.0, 1e-11); // quadratic approach to rest
+  EXPECT_EQ(e.at(0.06, 3)(1), 0.0);
+}
+
+TEST(ModalExcitation, NoiseIsSmoothDeterministicAndDiffersBetweenModes) {
+  ModalExcitation e;
+  e.signal = ExcitationSignal::noise;
+  e.modes = {0, 1};
+  e.modeNumbers = {1, 2};
+  e.amplitude = 1.0;
+  e.width = 0.01;
+  // from rest: zero at the start, and a knot value (within the amplitude) at each knot
+  EXPECT_EQ(e.at(0.0, 2), Vector::Zero(2));
+  double largest = 0, jump = 0, correlation = 0;
+  Vector previous = e.at(0.0, 2);
+  for (int k = 1; k <= 2000; ++k) {
+    const Vector q = e.at(k * 1e-4, 2);
+    largest = std::max(largest, q.cwiseAbs().maxCoeff());
+    jump = std::max(jump, (q - previous).cwiseAbs().maxCoeff());
+    correlation += q(0) * q(1);
+    previous = q;
+  }
+  EXPECT_LE(largest, 1.0);
+  EXPECT_GT(largest, 0.5);
+  // cosine interpolation: a step of 1e-4 s moves at most (pi/2) * 2 * 1e-4 / 0.01 = 0.031
+  EXPECT_LT(jump, 0.032);
+  EXPECT_EQ(e.at(0.0123, 2), e.at(0.0123, 2));
+  EXPECT_LT(std::abs(correlation) / 2000, 0.2); // separable: the two sequences differ
+}
+
+TEST(PrescribedModalMotion, KeepsTheStepsStartAndTheLoadThatAnswersIt) {
+  ModalExcitation e;
+  e.signal = ExcitationSignal::pulse;
+  e.modes = {0};
+  e.amplitude = 1.0;
+  e.width = 0.004;
+  PrescribedModalMotion motion(e, 2, 0.001);
+  motion.initialize(Vector::Zero(2), Vector::Zero(2), Vector::Zero(2));
+  const Vector load = Vector::Constant(2, 7.0);
+  motion.advance(load);
+  motion.advance(2 * load);
+  EXPECT_DOUBLE_EQ(motion.time(), 0.002);
+  EXPECT_NEAR(motion.displacement()(0), 1.0, 1e-12); // the pulse's middle
+  EXPECT_NEAR(motion.state().previousDisplacement(0), 0.5, 1e-12);
+  EXPECT_EQ(motion.state().previousLoad, 2 * load);
+}
+
+TEST(ModalInput, ReadsPrescribedMotionAndRejectsItsMisuse) {
+  const std::string head = "modes.file = " + yatesFile + "\ntime.step = 0.001\n";
+  const std::string coupled = head + "coupling.config = cfg.xml\n";
+  const ModalSetup s = readModalInput(
+      writeInput("forced.in", coupled + "forced.signal = noise\nforced.modes = 2 4\n"
+                                        "forced.amplitude = 0.01\nforced.width = 0.02\n"));
+  EXPECT_EQ(s.excitation.signal, ExcitationSignal::noise);
+  EXPECT_EQ(s.excitation.modes, (std::vector<int>{1, 3}));
+  struct Case {
+    std::string text, expected;
+  };
+  const std::vector<Case> cases = {
+      {head + "forced.signal = noise\nforced.amplitude = 1\nforced.width = 1\n", "coupling.config"},
+      {coupled + "forced.signal = pulse\nforced.amplitude = 1\nforced.width = 1\n",
+       "a pulse moves one mode"},
+      {coupled + "forced.signal = noise\nforced.modes = 5\nforced.amplitude = 1\n"
+                 "forced.width = 1\n",
+       "not among modes.select"},
+      {coupled + "forced.signal = chirp\n", "valid: none, pulse, noise"},
+      {coupled + "forced.signal = noise\nforced.width = 1\n", "'forced.amplitude'"},
+      {head + "forced.amplitude = 1\n", "does not apply"},
+  };
+  for (const Case& c : cases) {
+    const std::string message = errorOf([&] { readModalInput(writeInput("bad.in", c.text)); });
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
   }
 }
 

@@ -60,4 +60,39 @@ void ModalHistory::record(const TimeIntegrator& integrator) {
   }
 }
 
+GeneralizedForceHistory::GeneralizedForceHistory(const ModalSetup& setup)
+    : path_((std::filesystem::path(setup.outputDirectory) / "forced-motion.csv").string()) {
+  std::filesystem::create_directories(setup.outputDirectory);
+  csv_.open(path_);
+  if (!csv_)
+    throw std::runtime_error(path_ + ": cannot write the forced-motion record");
+  csv_ << "# frequencies_hz:";
+  for (const Mode& mode : setup.modes.modes)
+    csv_ << ' ' << mode.frequency;
+  csv_ << "\n# generalized_masses:";
+  for (const Mode& mode : setup.modes.modes)
+    csv_ << ' ' << mode.generalizedMass;
+  csv_ << "\n# damping_ratios:";
+  for (const Mode& mode : setup.modes.modes)
+    csv_ << ' ' << mode.dampingRatio;
+  csv_ << "\ntime";
+  for (int n : setup.modeNumbers)
+    csv_ << ",q" << n;
+  for (int n : setup.modeNumbers)
+    csv_ << ",Q" << n;
+  csv_ << '\n';
+}
+
+void GeneralizedForceHistory::record(double time, const Vector& q, const Vector& load) {
+  char field[32];
+  std::snprintf(field, sizeof field, "%.9g", time);
+  csv_ << field;
+  for (const Vector* v : {&q, &load})
+    for (Eigen::Index i = 0; i < v->size(); ++i) {
+      std::snprintf(field, sizeof field, ",%.12e", (*v)(i));
+      csv_ << field;
+    }
+  csv_ << '\n' << std::flush; // a run cut short keeps what it computed
+}
+
 } // namespace tether::structure

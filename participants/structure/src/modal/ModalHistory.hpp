@@ -27,4 +27,17 @@ private:
   SparseMatrix monitor_; // 3 x modes: the monitored point's rows of G_u
 };
 
+// A prescribed-motion run's record, forced-motion.csv: time, the modal coordinates q_j and the
+// generalized aerodynamic forces Q_j = G_u' F (+ G_r' M) that answer them, one row per window.
+class GeneralizedForceHistory {
+public:
+  GeneralizedForceHistory(const ModalSetup& setup);
+  void record(double time, const Vector& q, const Vector& load);
+  const std::string& path() const { return path_; }
+
+private:
+  std::string path_;
+  std::ofstream csv_;
+};
+
 } // namespace tether::structure

@@ -40,6 +40,12 @@ const std::map<std::string, std::string>& modalInputKeys() {
       {"coupling.rotation", "Rotation"}, // none: not written
       {"coupling.force", "Force"},
       {"coupling.moment", "Moment"}, // none: not read
+      {"forced.signal", "none"},     // none, pulse or noise: prescribed motion (coupled)
+      {"forced.modes", "-"},         // mode numbers that move; pulse: one, noise: default all
+      {"forced.amplitude", "-"},     // modal coordinate
+      {"forced.width", "-"},         // s: pulse length or noise knot spacing
+      {"forced.start", "0"},         // s
+      {"forced.seed", "1"},          // noise
   };
   return keys;
 }
@@ -245,6 +251,49 @@ void readLoad(const Reader& r, ModalSetup& s) {
   }
 }
 
+void readExcitation(const Reader& r, ModalSetup& s) {
+  const InputFile& in = r.file();
+  ModalExcitation& e = s.excitation;
+  try {
+    e.signal = excitationSignal(in.text("forced.signal"));
+  } catch (const std::invalid_argument& error) {
+    r.fail("forced.signal", error.what());
+  }
+  if (!e.enabled()) {
+    for (const char* key : {"forced.modes", "forced.amplitude", "forced.width"})
+      if (r.given(key))
+        r.fail(key, "does not apply with forced.signal = none");
+    return;
+  }
+  if (!s.coupling.enabled())
+    r.fail("forced.signal", "prescribed motion needs a flow to answer it: give coupling.config");
+  if (s.load.kind != ModalLoadKind::none)
+    r.fail("load.type", "does not apply to prescribed motion (forced.signal): the motion is given");
+  for (const char* key : {"forced.amplitude", "forced.width"})
+    if (!r.given(key))
+      r.fail(key, "is required with forced.signal = " + in.text("forced.signal"));
+  e.amplitude = r.positive("forced.amplitude");
+  e.width = r.positive("forced.width");
+  e.start = in.number("forced.start");
+  if (!(e.start >= 0))
+    r.fail("forced.start", "must not be negative");
+  e.seed = static_cast<unsigned>(r.count("forced.seed", 0));
+  e.modeNumbers = s.modeNumbers;
+  const std::vector<int> moving =
+      r.given("forced.modes") ? r.modeNumbers("forced.modes") : s.modeNumbers;
+  for (int number : moving) {
+    std::size_t index = 0;
+    while (index < s.modeNumbers.size() && s.modeNumbers[index] != number)
+      ++index;
+    if (index == s.modeNumbers.size())
+      r.fail("forced.modes", "mode " + std::to_string(number) + " is not among modes.select");
+    e.modes.push_back(static_cast<int>(index));
+  }
+  if (e.signal == ExcitationSignal::pulse && e.modes.size() != 1)
+    r.fail("forced.modes", "a pulse moves one mode (one run per mode); forced.signal = noise "
+                           "moves several at once");
+}
+
 } // namespace
 
 ModalSetup readModalInput(const std::string& path) {
@@ -296,6 +345,7 @@ ModalSetup readModalInput(const std::string& path) {
   s.coupling.rotation = r.optionalName("coupling.rotation");
   s.coupling.force = in.text("coupling.force");
   s.coupling.moment = r.optionalName("coupling.moment");
+  readExcitation(r, s);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "modal/ModalExcitation.hpp"
 #include "modal/ModeSet.hpp"
 
 namespace tether::structure {
@@ -40,6 +41,7 @@ struct ModalSetup {
   int outputEvery = 1;         // history row every n steps
   int printEvery = 100;        // progress line every n steps (0: none)
   ModalCoupling coupling;
+  ModalExcitation excitation; // forced.*: prescribed motion (coupled only), loads only recorded
 };
 
 // Every accepted key with its default ("" = required, "-" = not given).

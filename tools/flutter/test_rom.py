@@ -11,7 +11,10 @@
    p-k iteration on the ROM's GAF has the same flutter point (it is exact at zero damping); the
    ARX order is 8 because the stepped forces need it (a common denominator of degree 4 times the
    3-step acceleration stencil: input lags up to 7);
-4. a quasi-steady coupling against the continuous system's own eigenvalues (no time step).
+4. a quasi-steady coupling against the continuous system's own eigenvalues (no time step);
+5. the command line, `tether-flutter rom`, on forced-motion files written as structure-modal
+   writes them (two modes, one noise record each, a lagged circulatory part): the flutter point of
+   the true model, the files' errors named.
 Exits non-zero on a failed check.
 """
 import math
@@ -185,11 +188,61 @@ def check_quasi_steady():
           f"(undamped coalescence {undamped:.6f})")
 
 
+def write_forced_motion(path, time, q, Q, frequencies):
+    with open(path, "w") as f:
+        f.write("# frequencies_hz: " + " ".join(map(str, frequencies)) + "\n# generalized_masses: 1 1\n"
+                "# damping_ratios: 0.002 0.002\ntime,q1,q2,Q1,Q2\n")
+        for t, a, b in zip(time, q, Q):
+            f.write(f"{t:.9g}," + ",".join(f"{x:.12e}" for x in list(a) + list(b)) + "\n")
+
+
+def check_command_line():
+    import json
+    import os
+    import subprocess
+    import tempfile
+    frequencies, dt, steady = [2.0, 3.0], 0.002, np.array([5.0, -3.0])
+    w1, w2 = 2 * math.pi * frequencies[0], 2 * math.pi * frequencies[1]
+    d = (w2 ** 2 - w1 ** 2) / 2  # coalescence near V* 1 (reference V* 1)
+    lag = math.exp(-dt * 20.0)
+    truth = rom_identify.AeroModel([[lag]], [[0.0, (1 - lag)]], [[0.3 * d], [0.0]],
+                                   d * np.array([[0.0, 1.0], [-1.0, 0.0]]) + np.diag([-0.02 * d, -0.02 * d]),
+                                   dt=dt, density=0.5)
+    structure = rom_flutter.Structure.modal(frequencies, damping=[0.002, 0.002])
+    expected = rom_flutter.flutter_point(truth, structure, 1.0, vmax=3.0)
+    rng = np.random.default_rng(11)
+    with tempfile.TemporaryDirectory() as folder:
+        paths = []
+        for j in range(2):
+            time = np.arange(1500) * dt
+            q = np.zeros((1500, 2))
+            q[5:, j] = 0.01 * smooth_noise(rng, 1495, width=10)
+            Q = truth.simulate(q) + steady  # the steady loads ride along
+            paths.append(os.path.join(folder, f"mode{j + 1}.csv"))
+            write_forced_motion(paths[-1], time, q, Q, frequencies)
+        tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tether-flutter")
+        out = subprocess.run([tool, "rom", *paths, "--density", "0.5", "--vstar", "1.0", "--vmax", "3",
+                              "--arx-order", "4", "--out", os.path.join(folder, "rom")],
+                             capture_output=True, text=True, timeout=300)
+        found = json.loads(out.stdout)["flutter"] if out.returncode == 0 else None
+        check("command line flutter point", found is not None and expected is not None and
+              abs(found["vstar"] / expected["vstar"] - 1) < 1e-4,
+              f"V* {found and found['vstar']:.5f} (true model {expected and expected['vstar']:.5f}); {out.stderr.strip()[-200:]}")
+        check("command line outputs", all(os.path.exists(os.path.join(folder, "rom", n))
+                                          for n in ("rom.json", "vg-vf.csv", "vg-vf.png")), "rom.json, vg-vf.csv, vg-vf.png")
+        with open(paths[0], "w") as f:
+            f.write("time,q1,Q1\n0,0,1\n")
+        bad = subprocess.run([tool, "rom", paths[0], "--density", "1", "--vstar", "1", "--out", folder],
+                             capture_output=True, text=True, timeout=60)
+        check("command line names the bad file", bad.returncode != 0 and paths[0] in bad.stderr, bad.stderr.strip())
+
+
 def main():
     check_identification()
     check_structure_alone()
     check_quasi_steady()
     check_typical_section()
+    check_command_line()
     if failures:
         sys.exit("failed: " + ", ".join(failures))
     print("rom: all checks passed")

@@ -95,16 +95,26 @@ output.directory = structure-output
 
 def modes_input(args, title, modes, interface=""):
     """structure-modal's input: the same pulse at the tip mid-chord and the tip trailing edge
-    monitored for any mode set; `modes` are the modes.* lines, `interface` the coupling lines that
-    differ (what the mode set can write and read)."""
-    return f"""# AGARD 445.6 weakened wing, {title} (written by agard_case.py)
-{modes}time.step = {args.dt!r}
-integrator = newmark3
-load.type = impulse
+    monitored for any mode set (or, with --forced, the prescribed motion); `modes` are the modes.*
+    lines, `interface` the coupling lines that differ (what the mode set can write and read)."""
+    if args.forced == "none":
+        start = f"""load.type = impulse
 load.position = 0.99350 0.762 0
 load.force = 0 0 {args.impulse!r}
 load.duration = {args.impulse_duration!r}
-output.monitor = 1.1776 0.762 0
+"""
+    else:
+        start = f"""forced.signal = {args.forced}
+forced.modes = {args.forced_modes}
+forced.amplitude = {args.forced_amplitude!r}
+forced.width = {args.forced_width!r}
+forced.start = {args.forced_start if args.forced_start is not None else 5 * args.dt!r}
+forced.seed = {args.forced_seed}
+"""
+    return f"""# AGARD 445.6 weakened wing, {title} (written by agard_case.py)
+{modes}time.step = {args.dt!r}
+integrator = newmark3
+{start}output.monitor = 1.1776 0.762 0
 output.directory = structure-output
 output.print_every = 0
 coupling.config = precice-config.xml
@@ -120,10 +130,11 @@ def modal_input(args):
                        "coupling.rotation = none\ncoupling.moment = none\n")
 
 
-def calculix_input(args):
-    # CalculiX's modes of the plate (adapters/calculix, calculix-modes): a mode table with
-    # rotations and triangles, so it couples like the plate (node-to-element with rotations).
-    return modes_input(args, "CalculiX modes",
+def mode_table_input(args):
+    # A mode table with rotations and triangles — the plate's own modes (structure-plate analysis =
+    # modes) or CalculiX's (adapters/calculix, calculix-modes) — couples like the plate
+    # (node-to-element with rotations).
+    return modes_input(args, "plate modes" if args.structure == "plate-modes" else "CalculiX modes",
                        f"modes.file = {os.path.abspath(args.modes_file)}\nmodes.format = csv\n")
 
 
@@ -145,7 +156,7 @@ def config(args, windows):
     """The plate: node-to-element with rotations and moments. Yates' modes (no rotations, no
     connectivity): the infinite-plate spline in the z = 0 plane carries the displacements to the
     flow surface and, transposed, the forces back, so the virtual work is the same on both sides."""
-    plate = args.structure in ("plate", "calculix")  # both carry rotations and connectivity
+    plate = args.structure != "modal"  # the plate and mode tables carry rotations and connectivity
     motion, loads = (["Displacement", "Rotation"], ["Force", "Moment"]) if plate else (["Displacement"], ["Force"])
     if plate:
         mappings = """    <mapping:node-to-element direction="read" from="Structure-Mesh" to="Fluid-Mesh" constraint="consistent" rotation-data="Rotation"/>
@@ -178,14 +189,27 @@ def config(args, windows):
     <provide-mesh name="Structure-Mesh"/>
 {writes}{reads}  </participant>
   <m2n:sockets acceptor="Fluid" connector="Structure" exchange-directory="."/>
-  <coupling-scheme:serial-implicit>
+{scheme(args, windows, exchanges, loads)}</precice-configuration>
+"""
+
+
+def scheme(args, windows, exchanges, loads):
+    """Serial-implicit with the structure first; a prescribed motion needs no iterations:
+    serial-explicit, the structure first, so each load it reads answers the motion it wrote."""
+    if args.forced != "none":
+        return f"""  <coupling-scheme:serial-explicit>
+    <participants first="Structure" second="Fluid"/>
+    <max-time-windows value="{windows}"/>
+    <time-window-size value="{args.dt!r}"/>
+{exchanges}  </coupling-scheme:serial-explicit>
+"""
+    return f"""  <coupling-scheme:serial-implicit>
     <participants first="Structure" second="Fluid"/>
     <max-time-windows value="{windows}"/>
     <time-window-size value="{args.dt!r}"/>
     <max-iterations value="{args.subiterations}"/>
 {exchanges}    <relative-convergence-measure data="Displacement" mesh="Structure-Mesh" limit="1e-14"/>
 {acceleration_xml(args.acceleration, loads)}  </coupling-scheme:serial-implicit>
-</precice-configuration>
 """
 
 
@@ -201,11 +225,21 @@ def main():
     p.add_argument("--monitor-modes", type=int, default=4,
                    help="plate: the response in this many wind-off modes (structure-output/modal-history.csv)")
     p.add_argument("--mesh", choices=["quick", "fine"], default="quick")
-    p.add_argument("--structure", choices=["plate", "modal", "calculix"], default="plate",
+    p.add_argument("--structure", choices=["plate", "modal", "calculix", "plate-modes"], default="plate",
                    help="the 12 x 20 FE plate (node-to-element with rotations), Yates' modes 1-4 (plate "
-                        "spline) or CalculiX's modes of the plate (--modes-file; node-to-element)")
-    p.add_argument("--modes-file", help="--structure calculix: the mode table calculix-modes wrote "
-                                        "(agard_flutter.py --structure calculix makes it)")
+                        "spline), CalculiX's modes of the plate or the plate's own modes (--modes-file; "
+                        "node-to-element)")
+    p.add_argument("--modes-file", help="--structure calculix / plate-modes: the mode table calculix-modes or "
+                                        "structure-plate (analysis = modes) wrote; agard_flutter.py makes both")
+    p.add_argument("--forced", choices=["none", "pulse", "noise"], default="none",
+                   help="prescribed modal motion instead of the free response (a mode-set structure): the "
+                        "generalized aerodynamic forces in structure-output/forced-motion.csv")
+    p.add_argument("--forced-modes", default="1-4", help="--forced: the mode numbers that move (pulse: one)")
+    p.add_argument("--forced-amplitude", type=float, default=0.0, help="--forced: modal coordinate amplitude")
+    p.add_argument("--forced-width", type=float, default=0.01,
+                   help="--forced: s, pulse length or noise knot spacing")
+    p.add_argument("--forced-start", type=float, help="--forced: s, when the motion starts (default 5 steps)")
+    p.add_argument("--forced-seed", type=int, default=1, help="--forced noise: the sequences' seed")
     p.add_argument("--plate-file", default=PLATE,
                    help="the plate's bulk data (default: Spain et al.'s materials, G12 updated to Yates' "
                         "frequencies; make-agard-plate writes others)")
@@ -232,9 +266,13 @@ def main():
         if not os.path.exists(args.mesh_file):
             subprocess.run([sys.executable, os.path.join(HERE, "make_mesh.py"), "--size", args.mesh], check=True)
 
-    if args.structure == "calculix" and not (args.modes_file and os.path.exists(args.modes_file)):
-        p.error("--structure calculix needs --modes-file MODES.csv from calculix-modes "
-                "(agard_flutter.py --structure calculix writes one)")
+    if args.structure in ("calculix", "plate-modes") and not (args.modes_file and os.path.exists(args.modes_file)):
+        p.error(f"--structure {args.structure} needs --modes-file MODES.csv from calculix-modes or structure-plate "
+                "(agard_flutter.py writes both)")
+    if args.forced != "none" and args.structure == "plate":
+        p.error("--forced moves modes: use a mode-set structure (--structure plate-modes --modes-file ...)")
+    if args.forced != "none" and not args.forced_amplitude > 0:
+        p.error("--forced needs --forced-amplitude > 0 (a modal coordinate)")
 
     try:
         flow = experiment.conditions(args.mach, args.vstar, args.speed)
@@ -276,8 +314,8 @@ def inputs(args, flow):
     note = " (speed of sound assumed 335 m/s)" if args.speed is None and experiment.speed(args.mach)[1] else ""
     return {
         "fluid.in": flow_input(args, flow["density"], flow["pressure"]),
-        "structure.in": {"plate": plate_input, "modal": modal_input,
-                         "calculix": calculix_input}[args.structure](args),
+        "structure.in": {"plate": plate_input, "modal": modal_input, "calculix": mode_table_input,
+                         "plate-modes": mode_table_input}[args.structure](args),
         "precice-config.xml": config(args, windows),
         "run.case": f"""# AGARD 445.6, M {args.mach}, V* {args.vstar}: rho {flow['density']:.5g} kg/m^3, p {flow['pressure']:.6g} Pa, U {flow['velocity']:.5g} m/s{note}
 # build/coupling-lib/tools/tether run run.case

@@ -66,6 +66,7 @@ GeneralizedForceHistory::GeneralizedForceHistory(const ModalSetup& setup)
   csv_.open(path_);
   if (!csv_)
     throw std::runtime_error(path_ + ": cannot write the forced-motion record");
+  csv_.precision(17); // the structure a flutter model is built with: every digit
   csv_ << "# frequencies_hz:";
   for (const Mode& mode : setup.modes.modes)
     csv_ << ' ' << mode.frequency;

@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """The AGARD 445.6 flutter boundary from one command: a flutter search per Mach number.
 
-    agard_flutter.py [--mach 0.499 [0.678 ...]] [--mesh quick|fine] [--structure plate|modal|calculix]
-                     [--jobs 2] [--workdir runs/quick-plate] [--build ../../build]
+    agard_flutter.py [--mach 0.499 [0.678 ...]] [--method time|rom|both] [--mesh quick|fine]
+                     [--structure plate|modal|calculix] [--jobs 2] [--workdir runs/quick-plate] [--build ../../build]
+
+--method rom: per Mach number one forced-motion run and its reduced-order model (agard_rom.py) instead
+of the search; --method both: the ROM first, then the search started from its flutter point.
 
 Per Mach number (experiment.py: the test speed; the density sets V*):
 1. the flow mesh (make_mesh.py, Gmsh) unless it is there; the plate's wind-off modes;
@@ -34,6 +37,7 @@ import subprocess
 import sys
 import time
 
+import agard_rom
 import doublet_estimate
 import experiment
 import quasi_steady
@@ -111,7 +115,8 @@ def row_of(mach, summary, seconds, lattice):
 
 
 def print_table(rows, args, minutes):
-    print(f"\nAGARD 445.6 weakened, {args.mesh} mesh, {args.structure}: {sum(r['runs'] for r in rows)} coupled "
+    model = "the plate's 4 modes, reduced-order model" if rows and rows[0]["fewest_cycles"] == "" else args.structure
+    print(f"\nAGARD 445.6 weakened, {args.mesh} mesh, {model}: {sum(r['runs'] for r in rows)} coupled "
           f"runs, {minutes:.1f} min")
     print("%6s %8s %17s %9s %9s %10s %5s %6s  %s" % ("M", "V*", "band", "wf/wa", "f [Hz]", "q_f [Pa]", "runs",
                                                    "min", "unstable mode"))
@@ -206,23 +211,31 @@ def keep(workdir, target, machs, structure):
         for name in ("results.json", "flutter.json", "vg-vf.png", "tip-response.png", "steady-cp.png"):
             if os.path.exists(os.path.join(source, name)):
                 shutil.copy(os.path.join(source, name), folder)
+        if os.path.isdir(os.path.join(source, "rom")):
+            shutil.copytree(os.path.join(source, "rom"), os.path.join(folder, "rom"), dirs_exist_ok=True)
         for run in sorted(os.listdir(source)):
-            if not run.startswith("V"):
+            if not run.startswith(("V", "forced-")):
                 continue
             out = os.path.join(folder, run)
             os.makedirs(out, exist_ok=True)
-            for name in (os.path.join("structure-output", history), "run-summary.json", "runner.log"):
+            inputs = "forced-motion.csv" if run.startswith("forced-") else history
+            for name in (os.path.join("structure-output", inputs), "run-summary.json", "runner.log"):
                 path = os.path.join(source, run, name)
                 if os.path.exists(path):
                     shutil.copy(path, out)
-    for name in ("boundary.csv", "flutter-boundary.png", "result.json"):
-        shutil.copy(os.path.join(workdir, name), target)
+    for name in ("boundary.csv", "boundary-rom.csv", "flutter-boundary.png", "result.json"):
+        if os.path.exists(os.path.join(workdir, name)):
+            shutil.copy(os.path.join(workdir, name), target)
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--mach", type=float, nargs="+", default=[0.499],
                    help=f"Mach numbers (the experiment's: {' '.join(f'{m:g}' for m in experiment.MACH_NUMBERS)})")
+    p.add_argument("--method", choices=["time", "rom", "both"], default="time",
+                   help="time: the flutter search of coupled responses; rom: the reduced-order model of one "
+                        "forced-motion run per Mach number (agard_rom.py); both: the ROM, then the search "
+                        "started from the ROM's flutter point")
     p.add_argument("--mesh", choices=["coarse", "quick", "fine"], default="quick")
     p.add_argument("--structure", choices=["plate", "modal", "calculix"], default="plate",
                    help="calculix: the plate written with quadrilaterals (make-agard-plate --quads, "
@@ -272,7 +285,7 @@ def main():
         extra += " --modes-file " + calculix_modes(args, workdir)
     print(f"agard: mesh {mesh}; {args.structure}; wind-off modes {', '.join(f'{f:.2f}' for f in frequencies)} Hz; "
           f"searches in {workdir} ({args.jobs} runs at a time)", flush=True)
-    rows, previous = [], None
+    rows, rom_rows, previous = [], [], None
     for mach in args.mach:
         started = time.time()
         # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
@@ -296,14 +309,24 @@ def main():
                                    else 2 * frequencies[0] * frequencies[1] / (frequencies[0] + frequencies[1]))
         if rows:
             guess = min(guess, 0.95 * rows[-1]["frequency_hz"])
-        summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
-        rows.append(row_of(mach, summary, time.time() - started, cheap if mach < 1 else None))
+        if args.method in ("rom", "both"):
+            rom = agard_rom.rom_at(args, mach, mesh, modes, start, os.path.join(workdir, f"M{mach:.3f}"), args.extra)
+            rom_rows.append(row_of(mach, rom, time.time() - started, cheap if mach < 1 else None))
+            start, guess = rom["flutter_vstar"], rom["frequency_hz"]
+        if args.method == "rom":
+            summary = rom
+            rows.append(rom_rows[-1])
+        else:
+            summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
+            rows.append(row_of(mach, summary, time.time() - started, cheap if mach < 1 else None))
         left = len(args.mach) - len(rows)
         if left:
             spent = (time.time() - begin) / 60
             print(f"agard: M {mach:g} done ({rows[-1]['minutes']:.1f} min); {left} Mach number(s) to go, "
                   f"~{spent / len(rows) * left:.0f} min more at this pace", flush=True)
         previous = (cheap["vstar"] if cheap else None, summary["flutter_vstar"], mach)
+        if args.method == "rom":
+            continue
         plots = subprocess.run([sys.executable, os.path.join(HERE, "plot_agard.py"),
                                 os.path.join(workdir, f"M{mach:.3f}"), "--mach", str(mach), "--structure",
                                 args.structure], capture_output=True, text=True)
@@ -311,6 +334,13 @@ def main():
         if plots.returncode != 0:
             sys.stderr.write("agard: plots failed: " + plots.stderr[-2000:])
     minutes = (time.time() - begin) / 60
+    if args.method == "both":
+        print("\nthe reduced-order model's flutter points (the searches' starts):")
+        print_table(rom_rows, args, minutes)
+        with open(os.path.join(workdir, "boundary-rom.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rom_rows[0]))
+            w.writeheader()
+            w.writerows(rom_rows)
     print_table(rows, args, minutes)
     with open(os.path.join(workdir, "boundary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))

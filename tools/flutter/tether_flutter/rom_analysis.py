@@ -1,7 +1,8 @@
 """The reduced-order flutter analysis of forced-motion records, from identification to V-g/V-f.
 
 analyse(): the aerodynamic model (rom_identify) from the records, its order study (the ARX order
-raised by 4 must leave the GAF within the stated change at the frequencies that matter), the
+raised by 4: the GAF's change up to 1.5 x the highest mode's frequency, and that model's flutter
+V*), the
 optional linearity check (records at another amplitude: the GAF's change), every structural mode's
 branch over V* (rom_flutter.sweep), every crossing, the flutter point (the lowest) and the p-k
 method's damping there.
@@ -48,6 +49,8 @@ def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60
         out["linearity_change"] = _gaf_change(other, model, frequencies)
     vmax = vmax or 3.0 * reference_vstar
     flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax)
+    richer_flutter = rom_flutter.flutter_point(richer, structure, reference_vstar, vmax)
+    out["order_flutter_vstar"] = richer_flutter["vstar"] if richer_flutter else None
     grid = list(np.linspace(vmax / points, vmax, points))
     if flutter:
         grid = sorted(set(grid) | {flutter["vstar"]})

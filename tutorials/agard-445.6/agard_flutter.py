@@ -352,8 +352,9 @@ def main():
     if args.keep:
         keep(workdir, os.path.abspath(args.keep), args.mach, args.structure)
         print(f"agard: results and damping inputs kept in {args.keep}")
-    print(f"agard: {workdir}/boundary.csv, flutter-boundary.png; per Mach number M*/vg-vf.png, tip-response.png, "
-          f"steady-cp.png")
+    per_mach = "M*/rom/vg-vf.png, vg-vf.csv, rom.json" if args.method == "rom" else \
+        "M*/vg-vf.png, tip-response.png, steady-cp.png" + (", M*/rom/vg-vf.png" if args.method == "both" else "")
+    print(f"agard: {workdir}/boundary.csv, flutter-boundary.png; per Mach number {per_mach}")
 
 
 if __name__ == "__main__":

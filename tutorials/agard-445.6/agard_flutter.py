@@ -189,12 +189,14 @@ def read_point(text):
 
 
 def plot_only(args):
-    with open(args.plot_only) as f:
-        rows = list(csv.DictReader(f))
+    rows = []
+    for path in args.plot_only:
+        with open(path) as f:
+            rows += list(csv.DictReader(f))
     for r in rows:
         for key in ("mach", "vstar", "vstar_low", "vstar_high", "frequency_ratio"):
             r[key] = float(r[key])
-    output = args.output or os.path.join(os.path.dirname(os.path.abspath(args.plot_only)), "flutter-boundary.png")
+    output = args.output or os.path.join(os.path.dirname(os.path.abspath(args.plot_only[0])), "flutter-boundary.png")
     plot_boundary(rows, output, [read_point(p) for p in args.point])
     print(f"agard: wrote {output}")
 
@@ -256,7 +258,8 @@ def main():
     p.add_argument("--extra", default="", help="more agard_case.py options, e.g. '--dt 0.001'")
     p.add_argument("--keep", metavar="DIR", help="copy the searches' results and every run's damping inputs "
                                                  "there (e.g. results/quick-plate), so a result can be re-analysed")
-    p.add_argument("--plot-only", metavar="CSV", help="only draw the boundary of a boundary.csv this script wrote")
+    p.add_argument("--plot-only", metavar="CSV", nargs="+",
+                   help="only draw the boundary of the boundary.csv files this script wrote (their rows together)")
     p.add_argument("--point", action="append", default=[], metavar="LABEL=MACH:CROSSINGS_JSON",
                    help="with --plot-only: one more result on the plot, the lowest crossing of a search's "
                         "crossings.json (tether-flutter crossings), e.g. 'fine mesh=0.96:results/fine-M0.960/crossings.json'")

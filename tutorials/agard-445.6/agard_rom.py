@@ -38,12 +38,14 @@ def forced_case(args, mach, mesh, modes, vstar, extra=""):
 def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     """The ROM's flutter point at `mach` from one forced run at `vstar` (its density: a linear model
     scales with it, so any V* in the linear range serves): a summary like the search's."""
-    started = time.time()
     case = forced_case(args, mach, mesh, modes, vstar, extra)
     fingerprint = subprocess.run(case + ["--fingerprint"], capture_output=True, text=True, check=True).stdout.strip()
     run = os.path.join(workdir, f"forced-V{vstar:.6f}-{fingerprint[:10]}")
     print(f"  ROM: forced motion of modes 1-4 at V* {vstar:.4f} ({run})", flush=True)
+    before = time.time()
     seconds = run_once(case + ["--out", run], run)
+    kept = time.time() - before < 0.5 * seconds  # found done, not run again
+    analysing = time.time()
     density = experiment.conditions(mach, vstar)["density"]
     out = os.path.join(workdir, "rom")
     analysis = subprocess.run([sys.executable, FLUTTER, "rom", os.path.join(run, "structure-output", "forced-motion.csv"),
@@ -60,7 +62,8 @@ def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     band = sorted([flutter["vstar"], rom.get("order_flutter_vstar") or flutter["vstar"]])
     print(f"  ROM: flutter V* {flutter['vstar']:.4f} (ARX order {ARX_ORDER} + 4: {band[0]:.4f}-{band[1]:.4f}) at "
           f"{flutter['frequency']:.2f} Hz, {flutter['branch']}; model order {rom['order']}, fit error "
-          f"{rom['fit_error']:.1e}; forced run {seconds:.0f} s, analysis {time.time() - started - seconds:.0f} s",
+          f"{rom['fit_error']:.1e}; forced run {seconds:.0f} s{' (kept from before)' if kept else ''}, analysis "
+          f"{time.time() - analysing:.0f} s",
           flush=True)
     return {"flutter_vstar": flutter["vstar"], "band": band, "frequency_hz": flutter["frequency"],
             "flutter_mode": flutter["branch"], "runs": 1, "fewest_cycles": "", "estimators_disagree_at": [],

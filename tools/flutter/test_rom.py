@@ -79,6 +79,15 @@ def check_structure_alone():
     zetas = [-r[0].real / abs(r[0]) for r in found]
     check("structure alone", np.allclose(frequencies, [9.6, 37.7], rtol=1e-10) and
           np.allclose(zetas, [0.01, 0.02], rtol=1e-9), f"f {frequencies}, zeta {zetas}")
+    # three-level Newmark (beta 1/3), undamped: z = exp(i theta) with cos theta = (6 - w^2)/(6 + 2 w^2),
+    # w = omega dt — the period it lengthens (92.5 Hz at dt 2 ms runs at 80.1 Hz)
+    newmark = rom_flutter.Structure.modal([9.6, 92.49], integrator="newmark3")
+    found = rom_flutter.structural_roots(quiet, newmark)
+    w = 2 * math.pi * np.array([9.6, 92.49]) * 0.002
+    expected = np.arccos((6 - w ** 2) / (6 + 2 * w ** 2)) / (2 * math.pi * 0.002)
+    got = np.array([r[0].imag / (2 * math.pi) for r in found])
+    check("structure alone, three-level Newmark", np.allclose(got, expected, rtol=1e-10) and
+          all(abs(r[0].real) < 1e-9 * abs(r[0]) for r in found), f"f {got} Hz, the scheme's {expected} Hz")
 
 
 class TheodorsenSection:

@@ -29,8 +29,9 @@ def identify_records(records, density, arx_order):
     return rom_identify.identify(data, records[0].dt, density, arx_order)
 
 
-def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60, linearity_records=None):
-    structure = records[0].structure()
+def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60, linearity_records=None,
+            integrator="exact"):
+    structure = records[0].structure(integrator)
     for r in records[1:]:
         if not np.allclose(r.frequencies, records[0].frequencies):
             raise ValueError(f"{r.path} and {records[0].path} have different structural modes")
@@ -41,7 +42,7 @@ def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60
     frequencies = np.linspace(0.0, 1.5 * max(records[0].frequencies), 61)
     richer = identify_records(records, density, arx_order + 4)
     out = {"arx_order": arx_order, "order": model.order, "fit_error": model.fit_error, "dt": model.dt,
-           "density": density, "reference_vstar": reference_vstar,
+           "density": density, "reference_vstar": reference_vstar, "structure_integrator": integrator,
            "order_change": _gaf_change(richer, model, frequencies),
            "records": [r.path for r in records]}
     if linearity_records:

@@ -29,17 +29,26 @@ class Structure:
     """M q'' + C q' + K q = f in the coordinates the aerodynamic model's inputs are (modal
     coordinates, or h and alpha of a section)."""
 
-    def __init__(self, M, K, C=None):
+    INTEGRATORS = ("exact", "newmark3")
+
+    def __init__(self, M, K, C=None, integrator="exact"):
+        """integrator: how the structure is stepped with the model — "exact" (first-order hold of
+        the force: the structure's own continuous dynamics) or "newmark3" (the three-level
+        beta = 1/3 Newmark of NASTRAN's direct transient and structure-plate, thesis eq. 3.26: a
+        coupled time-domain run's own discretization, for comparing with one)."""
         self.M, self.K = np.atleast_2d(np.asarray(M, dtype=float)), np.atleast_2d(np.asarray(K, dtype=float))
         self.C = np.zeros_like(self.M) if C is None else np.atleast_2d(np.asarray(C, dtype=float))
+        if integrator not in self.INTEGRATORS:
+            raise ValueError(f"integrator '{integrator}'; valid: {', '.join(self.INTEGRATORS)}")
+        self.integrator = integrator
 
     @classmethod
-    def modal(cls, frequencies_hz, masses=None, damping=None):
+    def modal(cls, frequencies_hz, masses=None, damping=None, integrator="exact"):
         """Uncoupled modes: generalized masses (1: mass-normalized), frequencies, damping ratios."""
         omega = 2 * np.pi * np.asarray(frequencies_hz, dtype=float)
         m = np.ones(len(omega)) if masses is None else np.asarray(masses, dtype=float)
         zeta = np.zeros(len(omega)) if damping is None else np.asarray(damping, dtype=float)
-        return cls(np.diag(m), np.diag(m * omega ** 2), np.diag(2 * m * zeta * omega))
+        return cls(np.diag(m), np.diag(m * omega ** 2), np.diag(2 * m * zeta * omega), integrator)
 
     @property
     def size(self):
@@ -75,11 +84,14 @@ def first_order_hold(structure, dt):
 
 
 def coupled_matrix(model, structure, density_ratio):
-    """The one-step matrix of [q, q', x] of the structure and the model at rho / rho_ref."""
-    n, r = structure.size, model.order
+    """The one-step matrix of the structure and the model at rho / rho_ref: of [q, q', x]
+    ("exact") or [q_n, q_{n-1}, x_n, x_{n-1}] ("newmark3"); q comes first in both."""
+    n = structure.size
     if model.B.shape[1] != n or model.C.shape[0] != n:
         raise ValueError(f"the aerodynamic model has {model.B.shape[1]} inputs and {model.C.shape[0]} "
                          f"outputs; the structure has {n} modes")
+    if structure.integrator == "newmark3":
+        return _newmark3_matrix(model, structure, density_ratio)
     phi, g0, g1 = first_order_hold(structure, model.dt)
     E = np.hstack([np.eye(n), np.zeros((n, n))])  # q from [q, q']
     C, D = density_ratio * model.C, density_ratio * model.D
@@ -90,6 +102,36 @@ def coupled_matrix(model, structure, density_ratio):
     top = np.hstack([xi_xi, xi_x])
     bottom = np.hstack([model.B @ E, model.A])
     return np.vstack([top, bottom])
+
+
+def _newmark3_matrix(model, structure, ratio):
+    # L q_{n+1} = (2M/dt^2 - K/3) q_n + (-M/dt^2 + C_s/(2dt) - K/3) q_{n-1} + (P_{n+1} + P_n + P_{n-1})/3,
+    # L = M/dt^2 + C_s/(2dt) + K/3, P_k = ratio (C x_k + D q_k), x_{n+1} = A x_n + B q_n
+    n, r, dt = structure.size, model.order, model.dt
+    M, K, Cs = structure.M, structure.K, structure.C
+    C, D = ratio * model.C / 3.0, ratio * model.D / 3.0
+    left = M / dt ** 2 + Cs / (2 * dt) + K / 3.0 - D
+    q_now = 2 * M / dt ** 2 - K / 3.0 + D + C @ model.B
+    q_before = -M / dt ** 2 + Cs / (2 * dt) - K / 3.0 + D
+    x_now = C @ (model.A + np.eye(r))
+    x_before = C
+    rows_q = np.linalg.solve(left, np.hstack([q_now, q_before, x_now, x_before]))
+    out = np.zeros((2 * n + 2 * r, 2 * n + 2 * r))
+    out[:n] = rows_q
+    out[n:2 * n, :n] = np.eye(n)
+    out[2 * n:2 * n + r, :n] = model.B
+    out[2 * n:2 * n + r, 2 * n:2 * n + r] = model.A
+    out[2 * n + r:, 2 * n:2 * n + r] = np.eye(r)
+    return out
+
+
+def structural_roots(model, structure):
+    """The structure's own roots in the coupled step at zero density, by frequency: exact for
+    "exact", the scheme's (shifted) frequencies for "newmark3"."""
+    if structure.integrator == "exact":
+        return structure.modes()
+    found = [(s, shape) for s, shape in roots(model, structure, 0.0) if np.linalg.norm(shape) > 1e-8]
+    return sorted(found, key=lambda r: r[0].imag)[:structure.size]
 
 
 def roots(model, structure, density_ratio):
@@ -121,7 +163,7 @@ def _closest(candidates, s, shape):
 def sweep(model, structure, reference_vstar, vstars):
     """V-g/V-f branches [{name, points: [(vstar, {zeta, frequency, shape, s})]}] over increasing vstars."""
     vstars = sorted(vstars)
-    current = structure.modes()
+    current = structural_roots(model, structure)
     branches = [{"name": f"mode {j + 1}", "points": []} for j in range(structure.size)]
     # small steps from zero density so no root jumps to a neighbour between two V*
     path = sorted(set(np.linspace(0.0, vstars[-1], 400)[1:]) | set(vstars))

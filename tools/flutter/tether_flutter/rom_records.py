@@ -21,8 +21,8 @@ class ForcedRecord:
     def dt(self):
         return float(self.time[1] - self.time[0])
 
-    def structure(self):
-        return Structure.modal(self.frequencies, self.masses, self.damping)
+    def structure(self, integrator="exact"):
+        return Structure.modal(self.frequencies, self.masses, self.damping, integrator)
 
     def identification_data(self):
         """(u, y): the motion from its last sample at rest, and the loads less the steady ones there."""

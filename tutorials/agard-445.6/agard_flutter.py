@@ -111,7 +111,9 @@ def row_of(mach, summary, seconds, lattice):
             "estimators_disagree_at": " ".join(f"{v:.4f}" for v in summary["estimators_disagree_at"]),
             "speed_assumed": experiment.speed(mach)[1],
             "lattice_vstar": lattice["vstar"] if lattice else "",
-            "lattice_frequency_ratio": 2 * math.pi * lattice["frequency_hz"] / experiment.OMEGA_ALPHA if lattice else ""}
+            "lattice_frequency_ratio": 2 * math.pi * lattice["frequency_hz"] / experiment.OMEGA_ALPHA if lattice else "",
+            "rom_newmark3_vstar": summary.get("newmark3_vstar", ""),
+            "rom_newmark3_frequency_hz": summary.get("newmark3_frequency_hz", "")}
 
 
 def print_table(rows, args, minutes):
@@ -126,6 +128,11 @@ def print_table(rows, args, minutes):
         print("%6.3f %8.4f  [%6.4f, %6.4f] %9.4f %9.2f %10.1f %5d %6.1f  %s%s%s" % (
             r["mach"], r["vstar"], r["vstar_low"], r["vstar_high"], r["frequency_ratio"], r["frequency_hz"],
             r["dynamic_pressure_pa"], r["runs"], r["minutes"], r["mode"], note, flag))
+    newmark = [r for r in rows if r.get("rom_newmark3_vstar") not in (None, "")]
+    if newmark:
+        print("the ROM with the structure stepped as in the coupled runs (three-level Newmark): " +
+              ", ".join(f"M {r['mach']:g} V* {float(r['rom_newmark3_vstar']):.4f} at "
+                        f"{float(r['rom_newmark3_frequency_hz']):.2f} Hz" for r in newmark))
     for r in rows:
         if abs(r["mach"] - 0.499) < 5e-4:
             pressure = (r["vstar"] / experiment.VSTAR_0499) ** 2
@@ -213,8 +220,9 @@ def keep(workdir, target, machs, structure):
         for name in ("results.json", "flutter.json", "vg-vf.png", "tip-response.png", "steady-cp.png"):
             if os.path.exists(os.path.join(source, name)):
                 shutil.copy(os.path.join(source, name), folder)
-        if os.path.isdir(os.path.join(source, "rom")):
-            shutil.copytree(os.path.join(source, "rom"), os.path.join(folder, "rom"), dirs_exist_ok=True)
+        for rom in ("rom", "rom-newmark3"):
+            if os.path.isdir(os.path.join(source, rom)):
+                shutil.copytree(os.path.join(source, rom), os.path.join(folder, rom), dirs_exist_ok=True)
         for run in sorted(os.listdir(source)):
             if not run.startswith(("V", "forced-")):
                 continue

@@ -5,7 +5,9 @@ structure-plate wrote) all moving at once, each by its own band-limited noise (a
 --forced noise) — records the generalized aerodynamic forces; `tether-flutter rom` identifies a
 discrete-time model of them (ARX, then ERA) and solves the flutter problem of the four modes
 over V* (density sweep at the Mach number's test speed, as the experiment): every mode's V-g and
-V-f, the flutter point, p-k at it. The run is kept in a folder named after the fingerprint of its
+V-f, the flutter point, p-k at it — once with the structure stepped exactly (the answer) and once
+with the three-level Newmark the coupled time-domain runs use at their step (the number to hold
+against a time-domain search: it has the same structural time-discretization error). The run is kept in a folder named after the fingerprint of its
 inputs and programs, so it is not repeated while nothing changed.
 
 Settings (README, "Reduced-order model"): the motion's amplitude AMPLITUDE (a modal coordinate:
@@ -47,15 +49,20 @@ def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     kept = time.time() - before < 0.5 * seconds  # found done, not run again
     analysing = time.time()
     density = experiment.conditions(mach, vstar)["density"]
-    out = os.path.join(workdir, "rom")
-    analysis = subprocess.run([sys.executable, FLUTTER, "rom", os.path.join(run, "structure-output", "forced-motion.csv"),
-                               "--density", repr(density), "--vstar", repr(vstar), "--vmax", repr(2.5 * vstar),
-                               "--arx-order", str(ARX_ORDER), "--out", out, "--title", f"AGARD 445.6, M {mach:g}, ROM"],
-                              capture_output=True, text=True)
-    if analysis.returncode != 0:
-        sys.exit(f"agard: the ROM at M {mach:g} failed: {analysis.stderr.strip()}")
-    with open(os.path.join(out, "rom.json")) as f:
-        rom = json.load(f)
+    found = {}
+    for integrator, folder in (("exact", "rom"), ("newmark3", "rom-newmark3")):
+        out = os.path.join(workdir, folder)
+        analysis = subprocess.run([sys.executable, FLUTTER, "rom", os.path.join(run, "structure-output", "forced-motion.csv"),
+                                   "--density", repr(density), "--vstar", repr(vstar), "--vmax", repr(2.5 * vstar),
+                                   "--arx-order", str(ARX_ORDER), "--structure-integrator", integrator, "--out", out,
+                                   "--title", f"AGARD 445.6, M {mach:g}, ROM ({integrator} structure)"],
+                                  capture_output=True, text=True)
+        if analysis.returncode != 0:
+            sys.exit(f"agard: the ROM at M {mach:g} failed: {analysis.stderr.strip()}")
+        with open(os.path.join(out, "rom.json")) as f:
+            found[integrator] = json.load(f)
+    rom, out = found["exact"], os.path.join(workdir, "rom")
+    newmark = found["newmark3"]["flutter"]
     flutter = rom["flutter"]
     if not flutter:
         sys.exit(f"agard: the ROM at M {mach:g} finds no crossing up to V* {2.5 * vstar:.3f}; see {out}/vg-vf.png")
@@ -63,8 +70,11 @@ def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     print(f"  ROM: flutter V* {flutter['vstar']:.4f} (ARX order {ARX_ORDER} + 4: {band[0]:.4f}-{band[1]:.4f}) at "
           f"{flutter['frequency']:.2f} Hz, {flutter['branch']}; model order {rom['order']}, fit error "
           f"{rom['fit_error']:.1e}; forced run {seconds:.0f} s{' (kept from before)' if kept else ''}, analysis "
-          f"{time.time() - analysing:.0f} s",
-          flush=True)
+          f"{time.time() - analysing:.0f} s", flush=True)
+    if newmark:
+        print(f"  ROM with the coupled runs' three-level Newmark at dt {found['newmark3']['dt']:g} s: V* "
+              f"{newmark['vstar']:.4f} at {newmark['frequency']:.2f} Hz (to hold against a time-domain search)", flush=True)
     return {"flutter_vstar": flutter["vstar"], "band": band, "frequency_hz": flutter["frequency"],
             "flutter_mode": flutter["branch"], "runs": 1, "fewest_cycles": "", "estimators_disagree_at": [],
-            "crossings": flutter["crossings"], "rom": out}
+            "crossings": flutter["crossings"], "rom": out,
+            "newmark3_vstar": newmark["vstar"] if newmark else "", "newmark3_frequency_hz": newmark["frequency"] if newmark else ""}

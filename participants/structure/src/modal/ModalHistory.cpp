@@ -5,6 +5,27 @@
 #include <stdexcept>
 
 namespace tether::structure {
+namespace {
+
+// The wind-off frequencies and generalized masses (and damping ratios), as comments: a flutter
+// tool weighs the modal coordinates with them (the energy of mode j is M_j omega_j^2 q_j^2 / 2)
+// and builds its structure from them.
+void writeModeComments(std::ostream& csv, const ModeSet& modes, bool damping) {
+  csv << "# frequencies_hz:";
+  for (const Mode& mode : modes.modes)
+    csv << ' ' << mode.frequency;
+  csv << "\n# generalized_masses:";
+  for (const Mode& mode : modes.modes)
+    csv << ' ' << mode.generalizedMass;
+  if (damping) {
+    csv << "\n# damping_ratios:";
+    for (const Mode& mode : modes.modes)
+      csv << ' ' << mode.dampingRatio;
+  }
+  csv << '\n';
+}
+
+} // namespace
 
 ModalHistory::ModalHistory(const ModalSetup& setup, std::ostream& log)
     : setup_(setup), log_(log),
@@ -19,15 +40,9 @@ ModalHistory::ModalHistory(const ModalSetup& setup, std::ostream& log)
   char where[128];
   std::snprintf(where, sizeof where, "# monitored point %d at (%.6g, %.6g, %.6g) m\n",
                 setup.monitorPoint, p.x(), p.y(), p.z());
-  // The wind-off frequencies and generalized masses, as comments: a flutter tool weighs the
-  // modal coordinates with them (the energy of mode j is M_j omega_j^2 q_j^2 / 2).
-  csv_ << where << "# frequencies_hz:";
-  for (const Mode& mode : setup.modes.modes)
-    csv_ << ' ' << mode.frequency;
-  csv_ << "\n# generalized_masses:";
-  for (const Mode& mode : setup.modes.modes)
-    csv_ << ' ' << mode.generalizedMass;
-  csv_ << "\ntime";
+  csv_ << where;
+  writeModeComments(csv_, setup.modes, false);
+  csv_ << "time";
   for (int n : setup.modeNumbers)
     csv_ << ",q" << n;
   csv_ << ",ux,uy,uz\n";
@@ -67,16 +82,8 @@ GeneralizedForceHistory::GeneralizedForceHistory(const ModalSetup& setup)
   if (!csv_)
     throw std::runtime_error(path_ + ": cannot write the forced-motion record");
   csv_.precision(17); // the structure a flutter model is built with: every digit
-  csv_ << "# frequencies_hz:";
-  for (const Mode& mode : setup.modes.modes)
-    csv_ << ' ' << mode.frequency;
-  csv_ << "\n# generalized_masses:";
-  for (const Mode& mode : setup.modes.modes)
-    csv_ << ' ' << mode.generalizedMass;
-  csv_ << "\n# damping_ratios:";
-  for (const Mode& mode : setup.modes.modes)
-    csv_ << ' ' << mode.dampingRatio;
-  csv_ << "\ntime";
+  writeModeComments(csv_, setup.modes, true);
+  csv_ << "time";
   for (int n : setup.modeNumbers)
     csv_ << ",q" << n;
   for (int n : setup.modeNumbers)

@@ -30,10 +30,10 @@ FLUTTER = os.path.join(HERE, "..", "..", "tools", "flutter", "tether-flutter")
 AMPLITUDE, WIDTH, DURATION, ARX_ORDER = 1e-4, 0.004, 0.6, 8
 
 
-def forced_case(args, mach, mesh, modes, vstar, extra=""):
+def forced_case(args, mach, mesh, modes, vstar, extra="", amplitude=AMPLITUDE):
     return ([sys.executable, os.path.join(HERE, "agard_case.py"), "--mach", str(mach), "--vstar", f"{vstar:.6f}",
              "--duration", str(DURATION), "--mesh-file", mesh, "--structure", "plate-modes", "--modes-file", modes,
-             "--forced", "noise", "--forced-amplitude", repr(AMPLITUDE), "--forced-width", repr(WIDTH),
+             "--forced", "noise", "--forced-amplitude", repr(amplitude), "--forced-width", repr(WIDTH),
              "--build", os.path.abspath(args.build)] + extra.split())
 
 

@@ -297,6 +297,12 @@ def main():
     print(f"agard: mesh {mesh}; {args.structure}; wind-off modes {', '.join(f'{f:.2f}' for f in frequencies)} Hz; "
           f"searches in {workdir} ({args.jobs} runs at a time)", flush=True)
     rows, rom_rows, previous = [], [], None
+    if args.method == "rom":
+        # a linear model does not depend on the density it was identified at: every Mach number's
+        # forced run at its own lattice estimate, all of them before the analysis, --jobs at a time
+        estimates = {m: doublet_estimate.estimate(m if m < 1 else 0.499, modes) for m in args.mach}
+        agard_rom.run_forced(args, [(m, args.start or (e["vstar"] if e else None)) for m, e in estimates.items()],
+                             mesh, modes, workdir, args.jobs, args.extra)
     for mach in args.mach:
         started = time.time()
         # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
@@ -305,8 +311,8 @@ def main():
         if cheap is None and not (previous or args.start):
             sys.exit(f"agard: the doublet lattice finds no flutter at M {mach:g} up to 20 kg/m^3: give --start")
         ratio = cheap["vstar"] / previous[0] if previous and previous[0] and cheap and mach < 1 else 1.0
-        start = previous[1] * ratio if previous else (args.start or cheap["vstar"])
-        how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous
+        start = previous[1] * ratio if previous and args.method != "rom" else (args.start or cheap["vstar"])
+        how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous and args.method != "rom"
                else "--start" if args.start
                else "the doublet-lattice estimate" + (" at M 0.499 (subsonic only)" if mach >= 1 else ""))
         lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \

@@ -37,12 +37,30 @@ def forced_case(args, mach, mesh, modes, vstar, extra="", amplitude=AMPLITUDE):
              "--build", os.path.abspath(args.build)] + extra.split())
 
 
+def forced_folder(args, mach, mesh, modes, vstar, workdir, extra=""):
+    """(command, folder) of the forced run at mach and vstar: the folder named by its fingerprint."""
+    case = forced_case(args, mach, mesh, modes, vstar, extra)
+    fingerprint = subprocess.run(case + ["--fingerprint"], capture_output=True, text=True, check=True).stdout.strip()
+    return case, os.path.join(workdir, f"M{mach:.3f}", f"forced-V{vstar:.6f}-{fingerprint[:10]}")
+
+
+def run_forced(args, runs, mesh, modes, workdir, jobs, extra=""):
+    """The forced runs of several (mach, vstar) at once, `jobs` at a time (each kept: rom_at finds it)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def one(run):
+        case, folder = forced_folder(args, run[0], mesh, modes, run[1], workdir, extra)
+        print(f"  ROM: forced motion of modes 1-4 at M {run[0]:g}, V* {run[1]:.4f} ({folder})", flush=True)
+        return run_once(case + ["--out", folder], folder)
+
+    with ThreadPoolExecutor(max(1, jobs)) as pool:
+        list(pool.map(one, runs))
+
+
 def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     """The ROM's flutter point at `mach` from one forced run at `vstar` (its density: a linear model
     scales with it, so any V* in the linear range serves): a summary like the search's."""
-    case = forced_case(args, mach, mesh, modes, vstar, extra)
-    fingerprint = subprocess.run(case + ["--fingerprint"], capture_output=True, text=True, check=True).stdout.strip()
-    run = os.path.join(workdir, f"forced-V{vstar:.6f}-{fingerprint[:10]}")
+    case, run = forced_folder(args, mach, mesh, modes, vstar, os.path.dirname(workdir), extra)
     print(f"  ROM: forced motion of modes 1-4 at V* {vstar:.4f} ({run})", flush=True)
     before = time.time()
     seconds = run_once(case + ["--out", run], run)

@@ -160,13 +160,16 @@ def _closest(candidates, s, shape):
     return min(range(len(candidates)), key=lambda k: distance(candidates[k]))
 
 
-def sweep(model, structure, reference_vstar, vstars):
-    """V-g/V-f branches [{name, points: [(vstar, {zeta, frequency, shape, s})]}] over increasing vstars."""
+def sweep(model, structure, reference_vstar, vstars, start=None):
+    """V-g/V-f branches [{name, points: [(vstar, {zeta, frequency, shape, s})]}] over increasing vstars,
+    followed from zero density, or from start = (v0, [(s, shape) per branch]) at v0 < min(vstars)."""
     vstars = sorted(vstars)
-    current = structural_roots(model, structure)
+    v0, current = start if start else (0.0, structural_roots(model, structure))
+    current = list(current)
     branches = [{"name": f"mode {j + 1}", "points": []} for j in range(structure.size)]
-    # small steps from zero density so no root jumps to a neighbour between two V*
-    path = sorted(set(np.linspace(0.0, vstars[-1], 400)[1:]) | set(vstars))
+    # steps small enough (1/400 of the range from zero) that no root jumps to a neighbour
+    count = max(10, int(round(400 * (vstars[-1] - v0) / vstars[-1])))
+    path = sorted(set(np.linspace(v0, vstars[-1], count + 1)[1:]) | set(vstars))
     wanted = set(vstars)
     for v in path:
         found = roots(model, structure, (v / reference_vstar) ** 2)
@@ -183,39 +186,46 @@ def sweep(model, structure, reference_vstar, vstars):
     return branches
 
 
+def _state(branches, index):
+    """Every branch's (s, shape) at its point `index`: where a sweep goes on from."""
+    return [(b["points"][index][1]["s"], np.array([complex(a, c) for a, c in b["points"][index][1]["shape"]]))
+            for b in branches]
+
+
 def flutter_point(model, structure, reference_vstar, vmax, steps=200, tolerance=1e-6):
     """The lowest V* (to tolerance, relative) where a branch's damping crosses zero below vmax:
     {vstar, frequency, branch, crossings: every crossing seen} or None."""
     grid = list(np.linspace(vmax / steps, vmax, steps))
+    branches = sweep(model, structure, reference_vstar, grid)
     seen = []
-    for branch in sweep(model, structure, reference_vstar, grid):
+    for j, branch in enumerate(branches):
         points = branch["points"]
-        for (v0, m0), (v1, m1) in zip(points, points[1:]):
+        for i, ((v0, m0), (v1, m1)) in enumerate(zip(points, points[1:])):
             if m0["zeta"] > 0 >= m1["zeta"]:
-                seen.append({"branch": branch["name"], "bracket": [v0, v1]})
+                crossing = {"branch": branch["name"], "bracket": [v0, v1]}
+                crossing.update(_refine(model, structure, reference_vstar, v0, v1, _state(branches, i), j, tolerance))
+                seen.append(crossing)
     if not seen:
         return None
-    for crossing in seen:
-        crossing.update(_refine(model, structure, reference_vstar, crossing, tolerance))
     seen.sort(key=lambda c: c["vstar"])
     first = seen[0]
     return {"vstar": first["vstar"], "frequency": first["frequency"], "branch": first["branch"],
             "crossings": seen}
 
 
-def _refine(model, structure, reference_vstar, crossing, tolerance):
-    lo, hi = crossing["bracket"]
-    index = int(crossing["branch"].split()[-1]) - 1
+def _refine(model, structure, reference_vstar, lo, hi, state, index, tolerance):
+    """Bisection of branch `index` between lo (damped; every branch's state there) and hi,
+    following the branches on from lo only."""
+    point = None
     while hi - lo > tolerance * hi:
         middle = 0.5 * (lo + hi)
-        point = dict(sweep(model, structure, reference_vstar, [lo, middle])[index]["points"])[middle]
+        branches = sweep(model, structure, reference_vstar, [middle], start=(lo, state))
+        point = branches[index]["points"][-1][1]
         if point["zeta"] > 0:
-            lo = middle
+            lo, state = middle, _state(branches, -1)
         else:
             hi = middle
-    v = 0.5 * (lo + hi)
-    point = dict(sweep(model, structure, reference_vstar, [v])[index]["points"])[v]
-    return {"vstar": v, "frequency": point["frequency"]}
+    return {"vstar": 0.5 * (lo + hi), "frequency": point["frequency"] if point else None}
 
 
 def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-10):

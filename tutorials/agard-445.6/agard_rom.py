@@ -87,7 +87,7 @@ def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     band = sorted([flutter["vstar"], rom.get("order_flutter_vstar") or flutter["vstar"]])
     print(f"  ROM: flutter V* {flutter['vstar']:.4f} (ARX order {ARX_ORDER} + 4: {band[0]:.4f}-{band[1]:.4f}) at "
           f"{flutter['frequency']:.2f} Hz, {flutter['branch']}; model order {rom['order']}, fit error "
-          f"{rom['fit_error']:.1e}; forced run {seconds:.0f} s{' (kept from before)' if kept else ''}, analysis "
+          f"{rom['fit_error']:.1e}; forced run {seconds:.0f} s{' (already done)' if kept else ''}, analysis "
           f"{time.time() - analysing:.0f} s", flush=True)
     if newmark:
         print(f"  ROM with the coupled runs' three-level Newmark at dt {found['newmark3']['dt']:g} s: V* "

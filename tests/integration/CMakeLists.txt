@@ -72,3 +72,10 @@ add_test(NAME tutorial.agard_flutter_regression
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/regression_check.py
                  --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/agard-regression)
 set_tests_properties(tutorial.agard_flutter_regression PROPERTIES TIMEOUT 300 LABELS "integration")
+
+# The reduced-order model on the same coarse mesh: one forced-motion run of the plate's four
+# modes, its flutter V* (Newmark-stepped structure) within 2 % of the coarse-mesh search's.
+add_test(NAME tutorial.agard_rom_check
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/rom_check.py
+                 --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/agard-rom)
+set_tests_properties(tutorial.agard_rom_check PROPERTIES TIMEOUT 400 LABELS "integration")

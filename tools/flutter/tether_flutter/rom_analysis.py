@@ -21,8 +21,8 @@ def _gaf_change(a, b, frequencies):
     return float(max(np.abs(a.gaf(f) - b.gaf(f)).max() for f in frequencies) / scale)
 
 
-def identify_records(records, density, arx_order):
-    data = [r.identification_data() for r in records]
+def identify_records(records, density, arx_order, until=None):
+    data = [r.identification_data(until) for r in records]
     dts = {round(r.dt, 12) for r in records}
     if len(dts) != 1:
         raise ValueError(f"the records have different time steps: {sorted(dts)}")
@@ -30,23 +30,23 @@ def identify_records(records, density, arx_order):
 
 
 def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60, linearity_records=None,
-            integrator="exact"):
+            integrator="exact", until=None):
     structure = records[0].structure(integrator)
     for r in records[1:]:
         if not np.allclose(r.frequencies, records[0].frequencies):
             raise ValueError(f"{r.path} and {records[0].path} have different structural modes")
-    model = identify_records(records, density, arx_order)
+    model = identify_records(records, density, arx_order, until)
     if not model.is_stable():
         raise ValueError(f"the identified aerodynamic model is unstable (ARX order {arx_order}, ERA order "
                          f"{model.order}): records too short or too noisy for this order")
     frequencies = np.linspace(0.0, 1.5 * max(records[0].frequencies), 61)
-    richer = identify_records(records, density, arx_order + 4)
+    richer = identify_records(records, density, arx_order + 4, until)
     out = {"arx_order": arx_order, "order": model.order, "fit_error": model.fit_error, "dt": model.dt,
            "density": density, "reference_vstar": reference_vstar, "structure_integrator": integrator,
            "order_change": _gaf_change(richer, model, frequencies),
-           "records": [r.path for r in records]}
+           "records": [r.path for r in records], "until": until}
     if linearity_records:
-        other = identify_records(linearity_records, density, arx_order)
+        other = identify_records(linearity_records, density, arx_order, until)
         out["linearity_change"] = _gaf_change(other, model, frequencies)
     vmax = vmax or 3.0 * reference_vstar
     flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax)

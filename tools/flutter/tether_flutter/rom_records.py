@@ -24,8 +24,9 @@ class ForcedRecord:
     def structure(self, integrator="exact"):
         return Structure.modal(self.frequencies, self.masses, self.damping, integrator)
 
-    def identification_data(self):
-        """(u, y): the motion from its last sample at rest, and the loads less the steady ones there."""
+    def identification_data(self, until=None):
+        """(u, y): the motion from its last sample at rest (up to time `until`, s, if given), and the
+        loads less the steady ones there."""
         moving = np.flatnonzero(np.any(self.q != 0.0, axis=1))
         if len(moving) == 0:
             raise ValueError(f"{self.path}: the modal coordinates never move (forced.signal none?)")
@@ -33,7 +34,10 @@ class ForcedRecord:
         if first < 0:
             raise ValueError(f"{self.path}: the motion starts at the first row; no steady loads to "
                              f"take off (set forced.start to at least two time steps)")
-        return self.q[first:], self.Q[first:] - self.Q[first]
+        last = len(self.time) if until is None else int(np.searchsorted(self.time, until, side="right"))
+        if last - first < 20:
+            raise ValueError(f"{self.path}: under 20 samples of motion before {until} s")
+        return self.q[first:last], self.Q[first:last] - self.Q[first]
 
 
 def _numbers(line, key, path):

@@ -6,7 +6,9 @@ The two are coupled at the model's step dt: the structure exactly for a force li
 step (first-order hold: x_{k+1} = Phi x_k + Gamma_0 f_k + Gamma_1 f_{k+1}, from the matrix
 exponential of the augmented system; Franklin, Powell & Workman, "Digital Control of Dynamic
 Systems", sec. 6.3), the force at k+1 from the model at k+1 (as in an implicit coupling). The
-coupled system's eigenvalues z give s = ln(z) / dt, zeta = -Re s / |s|, f = Im s / (2 pi).
+coupled system's eigenvalues z give s = ln(z) / dt, zeta = -Re s / |s|, f = Im s / (2 pi). Or
+(Structure(..., integrator="newmark3")) the structure stepped by the three-level Newmark of a
+coupled time-domain run, which carries that run's structural period error.
 
 At fixed Mach number and speed the density sets V* (V* proportional to sqrt(rho); the
 experiment's sweep), so V* = V*_ref sqrt(rho / rho_ref), V*_ref the records' own.
@@ -17,7 +19,9 @@ branches are modes, named after the structural mode they start from.
 
 p_k() solves the same structure with the model's GAF at real frequencies (Q(i omega) of the
 discrete model) by the p-k iteration (Hassig 1971, J. Aircraft 8(11)): exact where the damping
-is zero, so its flutter point is a check on the state-space one.
+is zero for a continuous structure, so near the state-space crossing it is a check on it — up to
+the hold's sampling of the force (the Hodges-Pierce section at 300 steps per cycle: zeta -7e-6;
+AGARD M 0.499 at 23 steps per cycle: -0.0066, where p-k also puts two modes on one coalesced root).
 """
 import numpy as np
 from scipy.linalg import expm

@@ -116,9 +116,9 @@ def row_of(mach, summary, seconds, lattice):
             "rom_newmark3_frequency_hz": summary.get("newmark3_frequency_hz", "")}
 
 
-def print_table(rows, args, minutes):
-    model = "the plate's 4 modes, reduced-order model" if rows and rows[0]["fewest_cycles"] == "" else args.structure
-    print(f"\nAGARD 445.6 weakened, {args.mesh} mesh, {model}: {sum(r['runs'] for r in rows)} coupled "
+def print_table(rows, args, minutes, model=None):
+    """model: what the rows were computed with (default: the search's --structure)."""
+    print(f"\nAGARD 445.6 weakened, {args.mesh} mesh, {model or args.structure}: {sum(r['runs'] for r in rows)} coupled "
           f"runs, {minutes:.1f} min")
     print("%6s %8s %17s %9s %9s %10s %5s %6s  %s" % ("M", "V*", "band", "wf/wa", "f [Hz]", "q_f [Pa]", "runs",
                                                    "min", "unstable mode"))
@@ -145,6 +145,13 @@ def print_table(rows, args, minutes):
                 print("%-40s %10.4f %11.4f %+7.1f %%" % (name, value, reference, 100 * (value / reference - 1)))
             print("%-40s %10.4f (+7.5 %% pressure, V* %+.1f %%)" % (
                 "thesis (Zheng 2005): V*", VSTAR_THESIS, 100 * (VSTAR_THESIS / experiment.VSTAR_0499 - 1)))
+
+
+def write_rows(rows, path):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
 
 
 def plot_boundary(rows, path, points=()):
@@ -297,17 +304,19 @@ def main():
     print(f"agard: mesh {mesh}; {args.structure}; wind-off modes {', '.join(f'{f:.2f}' for f in frequencies)} Hz; "
           f"searches in {workdir} ({args.jobs} runs at a time)", flush=True)
     rows, rom_rows, previous = [], [], None
+    # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
+    # wing's scale of V* for a first Mach number, and the ratio is taken as 1.
+    estimates = {m: doublet_estimate.estimate(m if m < 1 else 0.499, modes) for m in args.mach}
     if args.method == "rom":
         # a linear model does not depend on the density it was identified at: every Mach number's
         # forced run at its own lattice estimate, all of them before the analysis, --jobs at a time
-        estimates = {m: doublet_estimate.estimate(m if m < 1 else 0.499, modes) for m in args.mach}
-        agard_rom.run_forced(args, [(m, args.start or (e["vstar"] if e else None)) for m, e in estimates.items()],
+        if not args.start and None in estimates.values():
+            sys.exit("agard: the doublet lattice finds no flutter at some Mach number up to 20 kg/m^3: give --start")
+        agard_rom.run_forced(args, [(m, args.start or e["vstar"]) for m, e in estimates.items()],
                              mesh, modes, workdir, args.jobs, args.extra)
     for mach in args.mach:
         started = time.time()
-        # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
-        # wing's scale of V* for a first Mach number, and the ratio is taken as 1.
-        cheap = doublet_estimate.estimate(mach if mach < 1 else 0.499, modes)
+        cheap = estimates[mach]
         if cheap is None and not (previous or args.start):
             sys.exit(f"agard: the doublet lattice finds no flutter at M {mach:g} up to 20 kg/m^3: give --start")
         ratio = cheap["vstar"] / previous[0] if previous and previous[0] and cheap and mach < 1 else 1.0
@@ -351,18 +360,13 @@ def main():
         if plots.returncode != 0:
             sys.stderr.write("agard: plots failed: " + plots.stderr[-2000:])
     minutes = (time.time() - begin) / 60
+    rom_model = "the plate's 4 modes, reduced-order model"
     if args.method == "both":
         print("\nthe reduced-order model's flutter points (the searches' starts):")
-        print_table(rom_rows, args, minutes)
-        with open(os.path.join(workdir, "boundary-rom.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rom_rows[0]))
-            w.writeheader()
-            w.writerows(rom_rows)
-    print_table(rows, args, minutes)
-    with open(os.path.join(workdir, "boundary.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+        print_table(rom_rows, args, minutes, rom_model)
+        write_rows(rom_rows, os.path.join(workdir, "boundary-rom.csv"))
+    print_table(rows, args, minutes, rom_model if args.method == "rom" else None)
+    write_rows(rows, os.path.join(workdir, "boundary.csv"))
     plot_boundary(rows, os.path.join(workdir, "flutter-boundary.png"))
     with open(os.path.join(workdir, "result.json"), "w") as f:
         json.dump({"rows": rows, "minutes": minutes, "mesh": args.mesh, "structure": args.structure}, f, indent=1)

@@ -75,8 +75,6 @@ def main():
     half = read_forced_motion(os.path.join(workdir, "forced-half", "structure-output", "forced-motion.csv"))
     model, result = rom_analysis.analyse([full], density, args.reference, agard_rom.ARX_ORDER,
                                          vmax=2 * args.reference, linearity_records=[half])
-    half_model, half_result = rom_analysis.analyse([half], density, args.reference, agard_rom.ARX_ORDER,
-                                                   vmax=2 * args.reference)
     rows = []
     for integrator in ("newmark3", "exact"):
         branches = rom_flutter.sweep(model, full.structure(integrator), args.reference, args.vstars)
@@ -98,7 +96,7 @@ def main():
                "fit_error": model.fit_error, "linearity_change": result["linearity_change"],
                "flutter_vstar_exact": result["flutter"]["vstar"], "flutter_frequency_exact": result["flutter"]["frequency"],
                "flutter_vstar_newmark3": newmark["vstar"], "flutter_frequency_newmark3": newmark["frequency"],
-               "flutter_vstar_half_amplitude": half_result["flutter"]["vstar"], "run_seconds": seconds}
+               "flutter_vstar_half_amplitude": result["linearity_flutter_vstar"], "run_seconds": seconds}
     os.makedirs(args.results, exist_ok=True)
     stem = os.path.join(args.results, f"rom-validation-M{args.mach:.3f}")
     with open(stem + ".csv", "w", newline="") as f:

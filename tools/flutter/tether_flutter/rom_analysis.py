@@ -2,13 +2,11 @@
 
 analyse(): the aerodynamic model (rom_identify) from the records, its order study (the ARX order
 raised by 4: the GAF's change up to 1.5 x the highest mode's frequency, and that model's flutter
-V*), the
-optional linearity check (records at another amplitude: the GAF's change), every structural mode's
-branch over V* (rom_flutter.sweep), every crossing, the flutter point (the lowest) and the p-k
-method's damping there.
+V*), the optional linearity check (records at another amplitude: the GAF's change and that
+model's flutter V*), every structural mode's branch over V* (rom_flutter.sweep), every crossing,
+the flutter point (the lowest) and the p-k method's damping there.
 """
 import csv
-import math
 
 import numpy as np
 
@@ -45,13 +43,18 @@ def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60
            "density": density, "reference_vstar": reference_vstar, "structure_integrator": integrator,
            "order_change": _gaf_change(richer, model, frequencies),
            "records": [r.path for r in records], "until": until}
+    vmax = vmax or 3.0 * reference_vstar
+
+    def flutter_vstar(other):
+        found = rom_flutter.flutter_point(other, structure, reference_vstar, vmax)
+        return found["vstar"] if found else None
+
     if linearity_records:
         other = identify_records(linearity_records, density, arx_order, until)
         out["linearity_change"] = _gaf_change(other, model, frequencies)
-    vmax = vmax or 3.0 * reference_vstar
+        out["linearity_flutter_vstar"] = flutter_vstar(other)
     flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax)
-    richer_flutter = rom_flutter.flutter_point(richer, structure, reference_vstar, vmax)
-    out["order_flutter_vstar"] = richer_flutter["vstar"] if richer_flutter else None
+    out["order_flutter_vstar"] = flutter_vstar(richer)
     grid = list(np.linspace(vmax / points, vmax, points))
     if flutter:
         grid = sorted(set(grid) | {flutter["vstar"]})
@@ -112,6 +115,4 @@ def summary(result):
     out = {k: v for k, v in result.items() if k != "branches"}
     out["branches"] = [{"name": b["name"], "points": [[v, {"zeta": p["zeta"], "frequency": p["frequency"]}]
                                                       for v, p in b["points"]]} for b in result["branches"]]
-    if out.get("flutter"):
-        out["flutter"] = {k: v for k, v in out["flutter"].items()}
     return out

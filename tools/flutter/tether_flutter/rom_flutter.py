@@ -45,6 +45,7 @@ class Structure:
         if integrator not in self.INTEGRATORS:
             raise ValueError(f"integrator '{integrator}'; valid: {', '.join(self.INTEGRATORS)}")
         self.integrator = integrator
+        self._holds = {}  # dt -> first_order_hold: the same for every density of a sweep
 
     @classmethod
     def modal(cls, frequencies_hz, masses=None, damping=None, integrator="exact"):
@@ -74,7 +75,14 @@ class Structure:
 
 
 def first_order_hold(structure, dt):
-    """(Phi, Gamma_0, Gamma_1): the exact step of the structure for a force linear over it."""
+    """(Phi, Gamma_0, Gamma_1): the exact step of the structure for a force linear over it (computed
+    once per structure and step)."""
+    if dt not in structure._holds:
+        structure._holds[dt] = _first_order_hold(structure, dt)
+    return structure._holds[dt]
+
+
+def _first_order_hold(structure, dt):
     Ac, Bc = structure.continuous()
     ns, nf = Bc.shape
     # exp of [[A, B, 0], [0, 0, I/dt], [0, 0, 0]] dt holds Phi, Gamma_0 + Gamma_1 and Gamma_1

@@ -5,10 +5,10 @@ then time, q<n>... (the prescribed modal coordinates) and Q<n>... (the generaliz
 forces answering them), one row per coupling window. The record used starts at the last row
 before the motion (the steady flow's loads there are the baseline taken off every Q).
 """
-import csv
-
 import numpy as np
 
+from .analysis import comment_values
+from .modal import read_columns
 from .rom_flutter import Structure
 
 
@@ -40,47 +40,22 @@ class ForcedRecord:
         return self.q[first:last], self.Q[first:last] - self.Q[first]
 
 
-def _numbers(line, key, path):
-    try:
-        return [float(x) for x in line.split(":", 1)[1].split()]
-    except ValueError:
-        raise ValueError(f"{path}: the '# {key}:' line holds a value that is not a number: {line.strip()}")
-
-
 def read_forced_motion(path):
-    meta, rows, header = {}, [], None
-    with open(path) as f:
-        for number, line in enumerate(f, 1):
-            if line.startswith("#"):
-                key = line[1:].split(":", 1)[0].strip()
-                if key in ("frequencies_hz", "generalized_masses", "damping_ratios"):
-                    meta[key] = _numbers(line, key, path)
-                continue
-            if header is None:
-                header = next(csv.reader([line]))
-                continue
-            if line.strip():
-                try:
-                    rows.append([float(x) for x in line.split(",")])
-                except ValueError:
-                    raise ValueError(f"{path}:{number}: not a row of numbers: {line.strip()[:60]}")
-    if header is None or not rows:
-        raise ValueError(f"{path}: no forced-motion rows (is it structure-modal's forced-motion.csv?)")
-    qs = [i for i, name in enumerate(header) if name.startswith("q")]
-    Qs = [i for i, name in enumerate(header) if name.startswith("Q")]
-    if header[0] != "time" or not qs or len(qs) != len(Qs):
-        raise ValueError(f"{path}: the header must be time,q<n>...,Q<n>... (got {','.join(header)})")
-    if "frequencies_hz" not in meta:
+    """The record of a forced-motion.csv (the history readers of analysis.py and modal.py)."""
+    frequencies = comment_values(path, "frequencies_hz")
+    if not frequencies:
         raise ValueError(f"{path}: no '# frequencies_hz:' line (the structure's modes)")
-    data = np.array([r for r in rows if len(r) == len(header)])  # a cut-off last row is dropped
-    time = data[:, 0]
+    time, q, qs = read_columns(path, ["q*"], after=-np.inf)
+    _, Q, _ = read_columns(path, ["Q" + name[1:] for name in qs], after=-np.inf)
+    if len(time) < 3:
+        raise ValueError(f"{path}: no forced-motion rows (is it structure-modal's forced-motion.csv?)")
     steps = np.diff(time)
-    if len(steps) < 2 or np.ptp(steps) > 1e-6 * steps.mean():
+    if np.ptp(steps) > 1e-6 * steps.mean():
         raise ValueError(f"{path}: the rows are not evenly spaced in time (one row per window expected)")
     n = len(qs)
-    for key in ("generalized_masses", "damping_ratios"):
-        if key in meta and len(meta[key]) != n:
-            raise ValueError(f"{path}: '# {key}:' has {len(meta[key])} values for {n} modes")
-    return ForcedRecord(path, time, data[:, qs], data[:, Qs], meta["frequencies_hz"][:n],
-                        meta.get("generalized_masses"), meta.get("damping_ratios"),
-                        [header[i][1:] for i in qs])
+    extra = {key: comment_values(path, key) for key in ("generalized_masses", "damping_ratios")}
+    for key, values in extra.items():
+        if values is not None and len(values) != n:
+            raise ValueError(f"{path}: '# {key}:' has {len(values)} values for {n} modes")
+    return ForcedRecord(path, time, q, Q, frequencies[:n], extra["generalized_masses"], extra["damping_ratios"],
+                        [name[1:] for name in qs])

@@ -1,5 +1,6 @@
 #include "modal/ModalInput.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -282,12 +283,10 @@ void readExcitation(const Reader& r, ModalSetup& s) {
   const std::vector<int> moving =
       r.given("forced.modes") ? r.modeNumbers("forced.modes") : s.modeNumbers;
   for (int number : moving) {
-    std::size_t index = 0;
-    while (index < s.modeNumbers.size() && s.modeNumbers[index] != number)
-      ++index;
-    if (index == s.modeNumbers.size())
+    const auto found = std::find(s.modeNumbers.begin(), s.modeNumbers.end(), number);
+    if (found == s.modeNumbers.end())
       r.fail("forced.modes", "mode " + std::to_string(number) + " is not among modes.select");
-    e.modes.push_back(static_cast<int>(index));
+    e.modes.push_back(static_cast<int>(found - s.modeNumbers.begin()));
   }
   if (e.signal == ExcitationSignal::pulse && e.modes.size() != 1)
     r.fail("forced.modes", "a pulse moves one mode (one run per mode); forced.signal = noise "

@@ -136,6 +136,18 @@ def fixed_speed_flutter(reduced_speed, **section):
     return {"vstar": 0.5 * (low + high), "frequency_ratio_to_alpha": damping(0.5 * (low + high))[1]}
 
 
+def fixed_mass_ratio_flutter(mass_ratio, **section):
+    """Theodorsen-Jones flutter at fixed mu (V* by omega_alpha), by bisection of the least damping."""
+    damping = lambda v: theodorsen.least_damping(v, mass_ratio=mass_ratio, **section)
+    low = high = 0.2
+    while damping(high)[0] > 0:
+        low, high = high, high + 0.01
+    while high - low > 1e-9:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if damping(middle)[0] > 0 else (low, middle)
+    return {"vstar": 0.5 * (low + high), "frequency_ratio_to_alpha": damping(0.5 * (low + high))[1]}
+
+
 def check_typical_section():
     mu, a, x_alpha, r2, ratio = 20.0, -0.2, 0.1, 6 / 25, 0.4  # Hodges & Pierce sec. 5.6
     b, omega_alpha, speed, rho_ref, dt = 0.5, 40.0, 50.0, 1.0, 0.0005
@@ -164,11 +176,64 @@ def check_typical_section():
     check("section flutter V*", abs(error) < 2e-3 and abs(frequency / exact["frequency_ratio_to_alpha"] - 1) < 2e-3,
           f"ROM V* {rom['vstar']:.5f} at {frequency:.4f} w_a, Theodorsen-Jones {exact['vstar']:.5f} at "
           f"{exact['frequency_ratio_to_alpha']:.4f} w_a ({100 * error:+.3f} %), {rom['branch']}")
+    # the same model with V* set by the stiffness at the records' mu (Isogai's way): the mass is
+    # mu = 20 at 1.225 kg/m^3, the records' density is 1
+    section = dict(a=a, x_alpha=x_alpha, r_alpha2=r2, frequency_ratio=ratio)
+    fixed = fixed_mass_ratio_flutter(mass / (math.pi * rho_ref * b * b), **section)
+    stiff = rom_flutter.flutter_point(model, structure, vstar_ref, vmax=2.0, by="stiffness")
+    if stiff is None:
+        check("section flutter, V* by stiffness", False, "no crossing below V* 2")
+    else:
+        # the flutter frequency at the stiffness' scale there: omega_alpha vstar_ref / V*
+        w_alpha = omega_alpha * vstar_ref / stiff["vstar"]
+        error_fixed = stiff["vstar"] / fixed["vstar"] - 1
+        ratio_fixed = stiff["frequency"] * 2 * math.pi / w_alpha
+        check("section flutter V*, V* by stiffness at fixed mu",
+              abs(error_fixed) < 2e-3 and abs(ratio_fixed / fixed["frequency_ratio_to_alpha"] - 1) < 2e-3,
+              f"ROM V* {stiff['vstar']:.5f} at {ratio_fixed:.4f} w_a, Theodorsen-Jones {fixed['vstar']:.5f} at "
+              f"{fixed['frequency_ratio_to_alpha']:.4f} w_a ({100 * error_fixed:+.3f} %); the density sweep's "
+              f"{rom['vstar']:.5f} differs (mu varies there)")
+        # the command line identifies with the default ERA tolerance (order 7 here, not 8): compare
+        # it with the library at the same settings
+        default = rom_identify.identify(records, dt=dt, density=rho_ref, arx_order=8)
+        check_section_command_line(records, structure, dt, rho_ref, vstar_ref,
+                                   rom_flutter.flutter_point(default, structure, vstar_ref, vmax=2.0, by="stiffness"))
     pk = rom_flutter.p_k(model, structure, vstar_ref, rom["vstar"])
     least = min(pk, key=lambda m: m["zeta"])
     check("section p-k at the ROM's flutter point", abs(least["zeta"]) < 2e-4 and
           abs(least["frequency"] / rom["frequency"] - 1) < 1e-3,
           f"p-k zeta {least['zeta']:+.2e} at {least['frequency']:.4f} Hz (state space {rom['frequency']:.4f} Hz)")
+
+
+def check_section_command_line(records, structure, dt, density, vstar_ref, expected):
+    """The typical section's record format (full matrices, q = h, alpha) through `tether-flutter rom
+    --vstar-by stiffness`: the same flutter point as the library call with the same settings."""
+    import json
+    import os
+    import subprocess
+    import tempfile
+    with tempfile.TemporaryDirectory() as folder:
+        paths = []
+        for j, (u, y) in enumerate(records):
+            paths.append(os.path.join(folder, f"section{j}.csv"))
+            with open(paths[-1], "w") as f:
+                for name, matrix in (("mass_matrix", structure.M), ("stiffness_matrix", structure.K),
+                                     ("damping_matrix", structure.C)):
+                    f.write(f"# {name}: " + " ".join(repr(float(x)) for x in matrix.ravel()) + "\n")
+                f.write("time,qh,qalpha,Qh,Qalpha\n")
+                rows = np.vstack([np.zeros((1, 4)), np.hstack([u, y])])  # a row at rest first
+                for k, row in enumerate(rows):
+                    f.write(f"{k * dt!r}," + ",".join(repr(float(x)) for x in row) + "\n")
+        tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tether-flutter")
+        out = subprocess.run([tool, "rom", *paths, "--density", repr(density), "--vstar", repr(vstar_ref),
+                              "--vstar-by", "stiffness", "--vmax", "2", "--out", os.path.join(folder, "rom")],
+                             capture_output=True, text=True, timeout=300)
+        found = json.loads(out.stdout)["flutter"] if out.returncode == 0 else None
+        check("section record format and --vstar-by stiffness", found is not None and
+              abs(found["vstar"] / expected["vstar"] - 1) < 1e-4,
+              f"V* {found and found['vstar']:.5f} (library {expected['vstar']:.5f}); {out.stderr.strip()[-200:]}")
+        table = open(os.path.join(folder, "rom", "vg-vf.csv")).readline() if found else ""
+        check("section table has the stiffness' scale", "stiffness_scale" in table, table.strip())
 
 
 def check_quasi_steady():

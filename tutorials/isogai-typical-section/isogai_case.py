@@ -77,8 +77,25 @@ output.directory = fluid-output
 """ + "".join(f"{key} = {value}\n" for key, value in args.flow_options)
 
 
+def motion_keys(args):
+    """The thesis' forced start (§4.3), or with --forced the whole run prescribed for tether-flutter rom."""
+    if args.forced == "none":
+        return f"""forcing.mode = pitch
+forcing.amplitude = {args.forcing_amplitude!r}
+forcing.cycles = {args.forced_cycles}
+"""
+    return f"""forced.signal = {args.forced}
+forced.h_amplitude = {args.forced_h_amplitude!r}
+forced.alpha_amplitude = {args.forced_alpha_amplitude!r}
+forced.width = {args.forced_width!r}
+forced.start = {args.forced_start!r}
+forced.seed = {args.forced_seed}
+"""
+
+
 def section_input(args, dt, windows):
-    return f"""# Isogai case A structure (thesis §2.2.1), forced start as in §4.3 (written by isogai_case.py)
+    start = "forced start as in §4.3" if args.forced == "none" else f"prescribed {args.forced} motion"
+    return f"""# Isogai case A structure (thesis §2.2.1), {start} (written by isogai_case.py)
 section.semichord = {SEMICHORD}
 section.a = {SECTION["a"]!r}
 section.x_alpha = {SECTION["x_alpha"]!r}
@@ -88,10 +105,7 @@ section.mass_ratio = {MASS_RATIO!r}
 section.density = {DENSITY}
 section.omega_alpha = {OMEGA_ALPHA}
 time.dt = {dt!r}
-forcing.mode = pitch
-forcing.amplitude = {args.forcing_amplitude!r}
-forcing.cycles = {args.forced_cycles}
-output.csv = section.csv
+{motion_keys(args)}output.csv = section.csv
 output.print_every = {max(1, windows // 10)}
 coupling.config = precice-config.xml
 coupling.participant = Structure
@@ -179,6 +193,14 @@ def main():
     p.add_argument("--periods", type=float, default=12, help="run length in plunge periods, forced ones included")
     p.add_argument("--forced-cycles", type=int, default=3)
     p.add_argument("--forcing-amplitude", type=float, default=1.0, help="forced pitch amplitude, deg (thesis: 1)")
+    p.add_argument("--forced", choices=["none", "pulse", "noise"], default="none",
+                   help="prescribe the whole run (forced-motion.csv for tether-flutter rom) instead of the forced start")
+    p.add_argument("--forced-h-amplitude", type=float, default=0.0, help="--forced: plunge amplitude, m")
+    p.add_argument("--forced-alpha-amplitude", type=float, default=0.0, help="--forced: pitch amplitude, deg")
+    p.add_argument("--forced-width", type=float, default=None,
+                   help="--forced: the pulse's length or the noise's knot spacing, s (default 4 time steps)")
+    p.add_argument("--forced-start", type=float, default=None, help="--forced: motion starts here, s (default 2 steps)")
+    p.add_argument("--forced-seed", type=int, default=1)
     p.add_argument("--subiterations", type=int, default=2, help="coupling iterations per step (thesis: 2)")
     p.add_argument("--acceleration", choices=["none", "aitken", "iqn-ils"], default="none")
     p.add_argument("--deformation", default="rigid", help="flow mesh motion: rigid, two-zone-laplace, inverse-distance")
@@ -207,6 +229,10 @@ def main():
     pressure = DENSITY * sound * sound / GAMMA
     dt = 2 * math.pi / (OMEGA_ALPHA * args.steps_per_period)  # omega_h = omega_alpha
     windows = int(round(args.periods * args.steps_per_period))
+    if args.forced_width is None:
+        args.forced_width = 4 * dt
+    if args.forced_start is None:
+        args.forced_start = 2 * dt
     os.makedirs(args.out, exist_ok=True)
     if args.thickness is not None:
         args.airfoil = scaled_airfoil(args.airfoil, args.thickness, args.out)

@@ -10,6 +10,7 @@
 // (coupling-lib/src/mapping/NodeToElementMapping.hpp), and three (data:vector) in 3D.
 #include "adapter.hpp"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -86,6 +87,15 @@ void runCoupled(const SectionSetup& setup, std::ostream& log) {
   SectionRun run = makeSectionRun(setup);
   printSummary(log, run);
   SectionCsv csv(setup.csv);
+  // A prescribed signal: the motion and the loads answering it, for tether-flutter rom. The first
+  // loads read in a window are the flow's answer to the motion of the window before (its last
+  // solve in that window saw that motion, which no iteration changes): in explicit and implicit
+  // schemes alike, whichever participant goes first. So each window's first read completes the
+  // record's row of the window before.
+  std::unique_ptr<SectionForcedRecord> record;
+  if (run.prescribedSignal())
+    record = std::make_unique<SectionForcedRecord>(forcedRecordPath(setup.csv), run.section());
+  bool windowStart = true;
   Participant participant(setup.coupling.participant, setup.coupling.config, 0, 1);
   Interface interface(participant, setup.coupling, run.section().elasticAxisX());
 
@@ -120,6 +130,9 @@ void runCoupled(const SectionSetup& setup, std::ostream& log) {
                                " s; make the time-window size a multiple of time.dt");
     // The load at t_{n+1}: during the forced phase it is only recorded (SectionRun).
     const auto [lift, moment] = interface.readLoads(dt);
+    if (record && windowStart)
+      record->write(run.time(), run.displacement()[0], run.displacement()[1], lift, moment);
+    windowStart = false;
     const auto extra = loadsAt(run.time() + dt);
     run.advance(lift + extra.first, moment + extra.second);
     window.push_back(rowOf(run));
@@ -132,6 +145,7 @@ void runCoupled(const SectionSetup& setup, std::ostream& log) {
     } else if (participant.isTimeWindowComplete()) { // not after a sub-step inside the window
       for (const Row& r : window)
         csv.write(r.t, r.h, r.alpha, r.hDot, r.alphaDot, r.lift, r.moment);
+      windowStart = true;
       window.clear();
       ++windows;
       if (setup.printEvery > 0 && windows % setup.printEvery == 0)
@@ -141,7 +155,7 @@ void runCoupled(const SectionSetup& setup, std::ostream& log) {
   participant.finalize();
   printProgress(log, run, 0);
   log << windows << " time windows, " << iterations << " structural solves; wrote " << setup.csv
-      << '\n';
+      << (record ? " and " + record->path() : std::string()) << '\n';
 }
 
 } // namespace tether::structure

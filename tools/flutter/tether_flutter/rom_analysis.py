@@ -28,52 +28,59 @@ def identify_records(records, density, arx_order, until=None):
 
 
 def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60, linearity_records=None,
-            integrator="exact", until=None):
+            integrator="exact", until=None, by="density"):
+    """by: what sets V* — "density" (fixed structure) or "stiffness" (fixed mass ratio); rom_flutter."""
     structure = records[0].structure(integrator)
-    for r in records[1:]:
-        if not np.allclose(r.frequencies, records[0].frequencies):
-            raise ValueError(f"{r.path} and {records[0].path} have different structural modes")
+    for r in records[1:] + (linearity_records or []):
+        other = r.structure(integrator)
+        if not (np.allclose(other.M, structure.M) and np.allclose(other.K, structure.K)):
+            raise ValueError(f"{r.path} and {records[0].path} have different structures")
     model = identify_records(records, density, arx_order, until)
     if not model.is_stable():
         raise ValueError(f"the identified aerodynamic model is unstable (ARX order {arx_order}, ERA order "
                          f"{model.order}): records too short or too noisy for this order")
-    frequencies = np.linspace(0.0, 1.5 * max(records[0].frequencies), 61)
+    frequencies = np.linspace(0.0, 1.5 * max(records[0].frequencies), 61)  # the records' structure's
     richer = identify_records(records, density, arx_order + 4, until)
     out = {"arx_order": arx_order, "order": model.order, "fit_error": model.fit_error, "dt": model.dt,
            "density": density, "reference_vstar": reference_vstar, "structure_integrator": integrator,
+           "vstar_by": by,
            "order_change": _gaf_change(richer, model, frequencies),
            "records": [r.path for r in records], "until": until}
     vmax = vmax or 3.0 * reference_vstar
 
     def flutter_vstar(other):
-        found = rom_flutter.flutter_point(other, structure, reference_vstar, vmax)
+        found = rom_flutter.flutter_point(other, structure, reference_vstar, vmax, by=by)
         return found["vstar"] if found else None
 
     if linearity_records:
         other = identify_records(linearity_records, density, arx_order, until)
         out["linearity_change"] = _gaf_change(other, model, frequencies)
         out["linearity_flutter_vstar"] = flutter_vstar(other)
-    flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax)
+    flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax, by=by)
     out["order_flutter_vstar"] = flutter_vstar(richer)
-    grid = list(np.linspace(vmax / points, vmax, points))
+    low = rom_flutter.lowest_vstar(model, structure, reference_vstar, vmax, points, by)
+    grid = list(np.linspace(low, vmax, points))
     if flutter:
         grid = sorted(set(grid) | {flutter["vstar"]})
-        pk = rom_flutter.p_k(model, structure, reference_vstar, flutter["vstar"])
+        pk = rom_flutter.p_k(model, structure, reference_vstar, flutter["vstar"], by=by)
         flutter["p_k"] = pk
     out["flutter"] = flutter
-    out["branches"] = rom_flutter.sweep(model, structure, reference_vstar, grid)
+    out["branches"] = rom_flutter.sweep(model, structure, reference_vstar, grid, by=by)
     return model, out
 
 
-def write_table(result, path, density_of_vstar):
-    """V-g/V-f table: V*, density, and per mode zeta and frequency (Hz), one row per V*."""
+def write_table(result, path, density_of_vstar, stiffness_of_vstar=None):
+    """V-g/V-f table: V*, density (and with a stiffness sweep the stiffness' scale), and per mode
+    zeta and frequency (Hz), one row per V*."""
     branches = result["branches"]
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["vstar", "density"] + [f"{b['name'].replace(' ', '')}_{k}" for b in branches
-                                           for k in ("zeta", "frequency_hz")])
+        w.writerow(["vstar", "density"] + (["stiffness_scale"] if stiffness_of_vstar else [])
+                   + [f"{b['name'].replace(' ', '')}_{k}" for b in branches for k in ("zeta", "frequency_hz")])
         for i, (v, _) in enumerate(branches[0]["points"]):
             row = [f"{v:.6f}", f"{density_of_vstar(v):.6g}"]
+            if stiffness_of_vstar:
+                row.append(f"{stiffness_of_vstar(v):.6g}")
             for b in branches:
                 point = b["points"][i][1]
                 row += [f"{point['zeta']:+.6f}", f"{point['frequency']:.4f}"]

@@ -10,12 +10,18 @@ coupled system's eigenvalues z give s = ln(z) / dt, zeta = -Re s / |s|, f = Im s
 (Structure(..., integrator="newmark3")) the structure stepped by the three-level Newmark of a
 coupled time-domain run, which carries that run's structural period error.
 
-At fixed Mach number and speed the density sets V* (V* proportional to sqrt(rho); the
-experiment's sweep), so V* = V*_ref sqrt(rho / rho_ref), V*_ref the records' own.
+How V* varies (`by`): at fixed Mach number and speed either the density sets it (by="density":
+V* proportional to sqrt(rho), the experiment's sweep; V* = V*_ref sqrt(rho / rho_ref), V*_ref the
+records' own), or the structure's stiffness at fixed mass ratio (by="stiffness": V* proportional
+to 1/omega, so K scales by (V*_ref/V*)^2 and the structural damping C by V*_ref/V*, its damping
+ratios kept; the typical section's V* = U/(b omega_alpha sqrt(mu)) at Isogai's fixed mu). Both
+are exact similarity transformations of a sweep at fixed mass ratio or fixed stiffness: the
+aerodynamic model stays the one identified, at the records' speed and step.
 
 Every structural mode's root is followed from zero density (where it is the mode itself) up in V*
 by continuity of the eigenvalue and of its shape (the q part of the eigenvector): the V-g and V-f
-branches are modes, named after the structural mode they start from.
+branches are modes, named after the structural mode they start from. A stiffness sweep starts at
+its lowest V* with the aerodynamics switched on in small steps from zero.
 
 p_k() solves the same structure with the model's GAF at real frequencies (Q(i omega) of the
 discrete model) by the p-k iteration (Hassig 1971, J. Aircraft 8(11)): exact where the damping
@@ -46,6 +52,16 @@ class Structure:
             raise ValueError(f"integrator '{integrator}'; valid: {', '.join(self.INTEGRATORS)}")
         self.integrator = integrator
         self._holds = {}  # dt -> first_order_hold: the same for every density of a sweep
+        self._stiffened = {}  # scale -> Structure (a stiffness sweep)
+
+    def stiffened(self, scale):
+        """The structure with its frequencies times `scale` (K scale^2, C scale), masses kept."""
+        if scale not in self._stiffened:
+            self._stiffened[scale] = Structure(self.M, self.K * scale ** 2, self.C * scale, self.integrator)
+        return self._stiffened[scale]
+
+    def frequencies_hz(self):
+        return [s.imag / (2 * np.pi) for s, _ in self.modes()]
 
     @classmethod
     def modal(cls, frequencies_hz, masses=None, damping=None, integrator="exact"):
@@ -72,6 +88,27 @@ class Structure:
         lam, vectors = np.linalg.eig(self.continuous()[0])
         found = [(lam[k], vectors[:self.size, k]) for k in range(len(lam)) if lam[k].imag > 0]
         return sorted(found, key=lambda r: r[0].imag)
+
+
+SWEEPS = ("density", "stiffness")
+
+
+def at_vstar(structure, reference_vstar, vstar, by="density"):
+    """(structure, density ratio rho / rho_ref) of the coupled problem at vstar."""
+    if by == "density":
+        return structure, (vstar / reference_vstar) ** 2
+    if by == "stiffness":
+        return structure.stiffened(reference_vstar / vstar), 1.0
+    raise ValueError(f"V* by '{by}'; valid: {', '.join(SWEEPS)}")
+
+
+def lowest_vstar(model, structure, reference_vstar, vmax, points, by="density"):
+    """The sweep's first V*: vmax / points, or for a stiffness sweep no lower than where the
+    highest mode takes 8 steps of the model per cycle (below, stiffer modes alias in discrete time)."""
+    low = vmax / points
+    if by == "stiffness":
+        low = max(low, reference_vstar * max(structure.frequencies_hz()) * model.dt * 8.0)
+    return low
 
 
 def first_order_hold(structure, dt):
@@ -172,29 +209,52 @@ def _closest(candidates, s, shape):
     return min(range(len(candidates)), key=lambda k: distance(candidates[k]))
 
 
-def sweep(model, structure, reference_vstar, vstars, start=None):
+def _follow(model, structure, ratio, current):
+    """The roots at `ratio` continuing `current` (one per branch), in its order."""
+    found = roots(model, structure, ratio)
+    taken, out = set(), list(current)
+    for j in range(len(current)):
+        free = [k for k in range(len(found)) if k not in taken]
+        if not free:
+            break
+        k = free[_closest([found[i] for i in free], *current[j])]
+        taken.add(k)
+        out[j] = found[k]
+    return out
+
+
+def _origin(model, structure, reference_vstar, v_first, by):
+    """(v0, roots per branch) where a sweep starts: zero density, or (stiffness) v_first with the
+    aerodynamics ramped in from zero."""
+    if by == "density":
+        return 0.0, structural_roots(model, structure)
+    stiff, ratio = at_vstar(structure, reference_vstar, v_first, by)
+    current = structural_roots(model, stiff)
+    for r in np.linspace(0.0, ratio, 101)[1:]:
+        current = _follow(model, stiff, r, current)
+    return v_first, current
+
+
+def sweep(model, structure, reference_vstar, vstars, start=None, by="density"):
     """V-g/V-f branches [{name, points: [(vstar, {zeta, frequency, shape, s})]}] over increasing vstars,
-    followed from zero density, or from start = (v0, [(s, shape) per branch]) at v0 < min(vstars)."""
+    followed from zero density (a stiffness sweep: from the lowest vstar, the aerodynamics ramped in),
+    or from start = (v0, [(s, shape) per branch]) at v0 < min(vstars)."""
     vstars = sorted(vstars)
-    v0, current = start if start else (0.0, structural_roots(model, structure))
+    v0, current = start if start else _origin(model, structure, reference_vstar, vstars[0], by)
     current = list(current)
     branches = [{"name": f"mode {j + 1}", "points": []} for j in range(structure.size)]
+    if not start and by == "stiffness":  # the first V* is the origin itself
+        for j in range(structure.size):
+            branches[j]["points"].append((v0, _describe(*current[j])))
     # steps small enough (1/400 of the range from zero) that no root jumps to a neighbour
     count = max(10, int(round(400 * (vstars[-1] - v0) / vstars[-1])))
-    path = sorted(set(np.linspace(v0, vstars[-1], count + 1)[1:]) | set(vstars))
+    path = sorted(set(np.linspace(v0, vstars[-1], count + 1)[1:]) | set(vstars) - {v0})
     wanted = set(vstars)
     for v in path:
-        found = roots(model, structure, (v / reference_vstar) ** 2)
-        taken = set()
-        for j in range(structure.size):
-            free = [k for k in range(len(found)) if k not in taken]
-            if not free:
-                break
-            k = free[_closest([found[i] for i in free], *current[j])]
-            taken.add(k)
-            current[j] = found[k]
-            if v in wanted:
-                branches[j]["points"].append((v, _describe(*found[k])))
+        current = _follow(model, *at_vstar(structure, reference_vstar, v, by), current)
+        if v in wanted:
+            for j in range(structure.size):
+                branches[j]["points"].append((v, _describe(*current[j])))
     return branches
 
 
@@ -204,18 +264,20 @@ def _state(branches, index):
             for b in branches]
 
 
-def flutter_point(model, structure, reference_vstar, vmax, steps=200, tolerance=1e-6):
+def flutter_point(model, structure, reference_vstar, vmax, steps=200, tolerance=1e-6, by="density"):
     """The lowest V* (to tolerance, relative) where a branch's damping crosses zero below vmax:
     {vstar, frequency, branch, crossings: every crossing seen} or None."""
-    grid = list(np.linspace(vmax / steps, vmax, steps))
-    branches = sweep(model, structure, reference_vstar, grid)
+    low = lowest_vstar(model, structure, reference_vstar, vmax, steps, by)
+    grid = list(np.linspace(low, vmax, steps))
+    branches = sweep(model, structure, reference_vstar, grid, by=by)
     seen = []
     for j, branch in enumerate(branches):
         points = branch["points"]
         for i, ((v0, m0), (v1, m1)) in enumerate(zip(points, points[1:])):
             if m0["zeta"] > 0 >= m1["zeta"]:
                 crossing = {"branch": branch["name"], "bracket": [v0, v1]}
-                crossing.update(_refine(model, structure, reference_vstar, v0, v1, _state(branches, i), j, tolerance))
+                crossing.update(_refine(model, structure, reference_vstar, v0, v1, _state(branches, i), j, tolerance,
+                                        by))
                 seen.append(crossing)
     if not seen:
         return None
@@ -225,13 +287,13 @@ def flutter_point(model, structure, reference_vstar, vmax, steps=200, tolerance=
             "crossings": seen}
 
 
-def _refine(model, structure, reference_vstar, lo, hi, state, index, tolerance):
+def _refine(model, structure, reference_vstar, lo, hi, state, index, tolerance, by):
     """Bisection of branch `index` between lo (damped; every branch's state there) and hi,
     following the branches on from lo only."""
     point = None
     while hi - lo > tolerance * hi:
         middle = 0.5 * (lo + hi)
-        branches = sweep(model, structure, reference_vstar, [middle], start=(lo, state))
+        branches = sweep(model, structure, reference_vstar, [middle], start=(lo, state), by=by)
         point = branches[index]["points"][-1][1]
         if point["zeta"] > 0:
             lo, state = middle, _state(branches, -1)
@@ -240,10 +302,10 @@ def _refine(model, structure, reference_vstar, lo, hi, state, index, tolerance):
     return {"vstar": 0.5 * (lo + hi), "frequency": point["frequency"] if point else None}
 
 
-def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-10):
+def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-10, by="density"):
     """Every mode's (zeta, frequency Hz) at vstar by the p-k iteration on the model's GAF."""
     n = structure.size
-    ratio = (vstar / reference_vstar) ** 2
+    structure, ratio = at_vstar(structure, reference_vstar, vstar, by)
     Minv, K, Cs = np.linalg.inv(structure.M), structure.K, structure.C
     out = []
     for s0, shape in structure.modes():

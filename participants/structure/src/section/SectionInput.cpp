@@ -52,6 +52,12 @@ const std::map<std::string, std::string>& sectionInputKeys() {
       {"forcing.amplitude", "1"}, // [deg] for pitch, [m] for plunge
       {"forcing.frequency", "-"}, // [rad/s]; default omega_h
       {"forcing.cycles", "3"},
+      {"forced.signal", "none"},       // none, pulse or noise: the whole run prescribed
+      {"forced.h_amplitude", "0"},     // [m]
+      {"forced.alpha_amplitude", "0"}, // [deg]
+      {"forced.width", "-"},           // [s]: the pulse's length or the noise's knot spacing
+      {"forced.start", "0"},           // [s]
+      {"forced.seed", "1"},
       {"output.csv", "section.csv"},
       {"output.print_every", "100"},
       {"coupling.config", "-"},
@@ -175,6 +181,48 @@ SectionProperties readDimensional(const Reader& r) {
   return p;
 }
 
+void readPrescribedSignal(const Reader& r, SectionSetup& s) {
+  const InputFile& in = r.file();
+  PrescribedSignal& p = s.prescribed;
+  try {
+    p.shape.signal = excitationSignal(in.text("forced.signal"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("forced.signal", e.what());
+  }
+  if (!p.enabled()) {
+    for (const char* key : {"forced.h_amplitude", "forced.alpha_amplitude", "forced.width"})
+      if (r.given(key) && in.number(key) != 0)
+        r.fail(key, "needs forced.signal = pulse or noise");
+    return;
+  }
+  if (s.forcing.mode != ForcingMode::None)
+    r.fail("forced.signal", "excludes forcing.mode = pitch/plunge (the forced start); set "
+                            "forcing.mode = none");
+  for (const char* key :
+       {"initial.h", "initial.alpha", "initial.h_velocity", "initial.alpha_velocity"})
+    if (in.number(key) != 0)
+      r.fail(key, "must be 0 with forced.signal (the motion is prescribed from rest)");
+  p.amplitudes << r.number("forced.h_amplitude"), r.number("forced.alpha_amplitude") * degree;
+  for (int dof = 0; dof < 2; ++dof)
+    if (p.amplitudes[dof] != 0)
+      p.shape.modes.push_back(dof);
+  if (p.shape.modes.empty())
+    r.fail("forced.h_amplitude", "and forced.alpha_amplitude are both 0: nothing moves");
+  if (p.shape.signal == ExcitationSignal::pulse && p.shape.modes.size() != 1)
+    r.fail("forced.alpha_amplitude", "a pulse moves one DOF: set forced.h_amplitude or "
+                                     "forced.alpha_amplitude to 0");
+  if (!r.given("forced.width"))
+    r.fail("forced.width", "is required with forced.signal = " + in.text("forced.signal"));
+  p.shape.width = r.positive("forced.width");
+  p.shape.start = r.nonNegative("forced.start");
+  const int seed = in.integer("forced.seed");
+  if (seed < 0)
+    r.fail("forced.seed", "must not be negative");
+  p.shape.seed = static_cast<unsigned>(seed);
+  p.shape.amplitude = 1.0;      // scaled per DOF by p.amplitudes
+  p.shape.modeNumbers = {1, 2}; // the noise of h uses seed + 1, that of alpha seed + 2
+}
+
 } // namespace
 
 SectionSetup readSectionInput(const std::string& path) {
@@ -246,6 +294,8 @@ SectionSetup readSectionInput(const std::string& path) {
     if (s.forcing.cycles <= 0)
       r.fail("forcing.cycles", "must be positive");
   }
+
+  readPrescribedSignal(r, s);
 
   s.csv = in.path("output.csv");
   s.printEvery = in.integer("output.print_every");

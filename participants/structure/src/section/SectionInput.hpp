@@ -28,7 +28,8 @@ struct SectionSetup {
   Vector initialVelocity = Vector::Zero(2);     // (h' [m/s], alpha' [rad/s])
   PrescribedLoads loads;
   ForcedMotion forcing;
-  std::string csv; // output path (relative to the input file's folder)
+  PrescribedSignal prescribed; // forced.*: the whole run prescribed (excludes `forcing`)
+  std::string csv;             // output path (relative to the input file's folder)
   int printEvery = 100;
   SectionCoupling coupling;
 };

@@ -18,6 +18,42 @@ SectionCsv::SectionCsv(const std::string& path) {
   out_.precision(12);
 }
 
+std::string forcedRecordPath(const std::string& csvPath) {
+  return (std::filesystem::path(csvPath).parent_path() / "forced-motion.csv").string();
+}
+
+SectionForcedRecord::SectionForcedRecord(const std::string& path, const TypicalSection& section)
+    : path_(path) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path())
+    std::filesystem::create_directories(p.parent_path());
+  out_.open(path);
+  if (!out_)
+    throw std::runtime_error(path + ": cannot write the forced-motion record");
+  out_.precision(17); // the structure a flutter model is built with: every digit
+  const SecondOrderSystem system = section.system();
+  const std::pair<const char*, const SparseMatrix*> matrices[] = {
+      {"mass_matrix", &system.mass},
+      {"stiffness_matrix", &system.stiffness},
+      {"damping_matrix", &system.damping}};
+  for (const auto& [name, matrix] : matrices) {
+    const Eigen::MatrixXd dense(*matrix);
+    out_ << "# " << name << ':';
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        out_ << ' ' << dense(i, j);
+    out_ << '\n';
+  }
+  out_ << "# q = (h [m] positive down, alpha [rad] nose-up); Q = (-L, M_ea) per unit span\n"
+       << "time,qh,qalpha,Qh,Qalpha\n";
+}
+
+void SectionForcedRecord::write(double t, double h, double alpha, double lift, double moment) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%.15g,%.12e,%.12e,%.12e,%.12e\n", t, h, alpha, -lift, moment);
+  out_ << line << std::flush; // a run cut short keeps what it computed
+}
+
 void SectionCsv::write(const SectionRun& run) {
   write(run.time(), run.displacement()[0], run.displacement()[1], run.velocity()[0],
         run.velocity()[1], run.lift(), run.moment());

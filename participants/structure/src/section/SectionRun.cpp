@@ -1,6 +1,7 @@
 #include "section/SectionRun.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -24,6 +25,10 @@ Vector ForcedMotion::velocity(double t) const {
   return v;
 }
 
+Vector PrescribedSignal::displacement(double t) const {
+  return shape.at(t, 2).cwiseProduct(amplitudes);
+}
+
 double PrescribedLoads::liftAt(double t) const {
   return lift + liftAmplitude * std::sin(frequency * t);
 }
@@ -33,19 +38,29 @@ double PrescribedLoads::momentAt(double t) const {
 }
 
 SectionRun::SectionRun(const TypicalSection& section, const IntegratorSettings& settings,
-                       const ForcedMotion& forcing, const Vector& q0, const Vector& v0)
-    : section_(section), forcing_(forcing), dt_(settings.dt), q0_(q0), v0_(v0),
-      integrator_(
-          makeTimeIntegrator(settings.name, section.system(), settings.dt, settings.rhoInfinity)) {
+                       const ForcedMotion& forcing, const Vector& q0, const Vector& v0,
+                       const PrescribedSignal& prescribed)
+    : section_(section), forcing_(forcing), prescribed_(prescribed), dt_(settings.dt), q0_(q0),
+      v0_(v0), integrator_(makeTimeIntegrator(settings.name, section.system(), settings.dt,
+                                              settings.rhoInfinity)) {
   if (q0.size() != 2 || v0.size() != 2)
     throw std::invalid_argument("typical section: the initial conditions need 2 components");
   if (forcing.mode != ForcingMode::None && !(forcing.frequency > 0 && forcing.cycles > 0))
     throw std::invalid_argument("typical section: forced motion needs a positive frequency and "
                                 "number of cycles");
-  releaseStep_ = forcing.releaseStep(dt_);
+  if (prescribed.enabled() && forcing.mode != ForcingMode::None)
+    throw std::invalid_argument("typical section: a prescribed signal and a forced start exclude "
+                                "each other");
+  releaseStep_ = prescribed.enabled() ? std::numeric_limits<int>::max() : forcing.releaseStep(dt_);
 }
 
 void SectionRun::setForcedState() {
+  if (prescribed_.enabled()) {
+    // the velocity only reports the motion (the flow moves its mesh from the displacements)
+    forcedDisplacement_ = prescribed_.displacement(time());
+    forcedVelocity_ = (forcedDisplacement_ - prescribed_.displacement(time() - dt_)) / dt_;
+    return;
+  }
   forcedDisplacement_ = forcing_.displacement(time());
   forcedVelocity_ = forcing_.velocity(time());
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dynamics/TimeIntegrator.hpp"
+#include "modal/ModalExcitation.hpp"
 #include "section/TypicalSection.hpp"
 
 namespace tether::structure {
@@ -30,6 +31,17 @@ struct ForcedMotion {
   int releaseStep(double dt) const;
   Vector displacement(double t) const; // q(t) = (h, alpha) while forced
   Vector velocity(double t) const;
+};
+
+// The whole run prescribed (forced.* keys), for identifying the aerodynamic loads: h(t) and
+// alpha(t) follow the modal participant's excitation signals (a "1 - cos" pulse of one DOF, or
+// separable noise in both) scaled by each DOF's amplitude; the loads are only recorded, the
+// section is never released (tools/flutter: tether-flutter rom).
+struct PrescribedSignal {
+  ModalExcitation shape;               // unit amplitude; shape.modes: 0 = h, 1 = alpha
+  Vector amplitudes = Vector::Zero(2); // h [m], alpha [rad]
+  bool enabled() const { return shape.enabled(); }
+  Vector displacement(double t) const;
 };
 
 // Loads prescribed in the input file: X(t) = mean + amplitude sin(frequency t), X = L or M_ea.
@@ -51,7 +63,8 @@ class SectionRun {
 public:
   // q0, v0: free initial conditions (h, alpha), used when there is no forced phase.
   SectionRun(const TypicalSection& section, const IntegratorSettings& settings,
-             const ForcedMotion& forcing, const Vector& q0, const Vector& v0);
+             const ForcedMotion& forcing, const Vector& q0, const Vector& v0,
+             const PrescribedSignal& prescribed = {});
 
   // Loads at t = 0 (thesis signs: L up, M_ea nose-up).
   void initialize(double lift, double moment);
@@ -62,8 +75,9 @@ public:
   double time() const { return step_ * dt_; }
   double dt() const { return dt_; }
   int releaseStep() const { return releaseStep_; }
-  // True while the motion is prescribed (steps before the release).
+  // True while the motion is prescribed (steps before the release; always with a signal).
   bool forced() const { return step_ < releaseStep_; }
+  bool prescribedSignal() const { return prescribed_.enabled(); }
   const Vector& displacement() const; // (h, alpha) at time()
   const Vector& velocity() const;
   double lift() const { return lift_; }
@@ -86,6 +100,7 @@ private:
 
   TypicalSection section_;
   ForcedMotion forcing_;
+  PrescribedSignal prescribed_;
   double dt_;
   int releaseStep_;
   Vector q0_, v0_;

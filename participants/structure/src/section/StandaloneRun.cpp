@@ -6,7 +6,7 @@ namespace tether::structure {
 
 SectionRun makeSectionRun(const SectionSetup& setup) {
   return SectionRun(TypicalSection(setup.properties), setup.integrator, setup.forcing,
-                    setup.initialDisplacement, setup.initialVelocity);
+                    setup.initialDisplacement, setup.initialVelocity, setup.prescribed);
 }
 
 void runStandalone(const SectionSetup& setup, std::ostream& log) {

@@ -161,6 +161,19 @@ def check_curved(root, failures):
         failures.append(f"a failed damped run did not stop the search (exit {code}):\n{log}")
 
 
+def check_confirmation(root, failures):
+    """A trusted estimate (0.5 % high) confirmed in two runs: --estimate-spread 0.01 with --tolerance 0.02."""
+    result, log = search(os.path.join(root, "confirmation"), ["--estimate", f"{1.005 * FLUTTER:.5f}",
+                                                              "--estimate-spread", "0.01", "--tolerance", "0.02",
+                                                              "--jobs", "2"])
+    lo, hi = result["bracket"]
+    error = result["flutter_vstar"] / FLUTTER - 1
+    print(f"a confirmation of an estimate 0.5 % high: flutter V* {result['flutter_vstar']:.5f} "
+          f"({100 * error:+.3f} %), bracket {lo:.5f}-{hi:.5f}, {result['runs']} runs")
+    if result["runs"] != 2 or not lo < FLUTTER < hi or abs(error) > 0.002:
+        failures.append(f"the confirmation: {result['runs']} runs, bracket {lo}-{hi}, V* {result['flutter_vstar']}")
+
+
 def check_modal(root, failures):
     modal = ["--history", "modal-history.csv", "--modal", "q*", "--time-column", "time", "--after", "0.01",
              "--jobs", "2"]
@@ -232,6 +245,7 @@ def main():
                 failures.append(f"pair {pair} for the bracket {lo}-{hi} and the estimate {estimate}")
     with tempfile.TemporaryDirectory() as root:
         check_curved(root, failures)
+        check_confirmation(root, failures)
         check_modal(root, failures)
     if failures:
         sys.exit("\n".join(failures))

@@ -5,7 +5,8 @@
                      [--structure plate|modal|calculix] [--jobs 2] [--workdir runs/quick-plate] [--build ../../build]
 
 --method rom: per Mach number one forced-motion run and its reduced-order model (agard_rom.py) instead
-of the search; --method both: the ROM first, then the search started from its flutter point.
+of the search; --method both: the ROM first, then two time-domain runs straddling its flutter
+point by 1 % confirm it (the search goes on from them if they do not straddle).
 
 Per Mach number (experiment.py: the test speed; the density sets V*):
 1. the flow mesh (make_mesh.py, Gmsh) unless it is there; the plate's wind-off modes;
@@ -42,6 +43,11 @@ import doublet_estimate
 import experiment
 import quasi_steady
 from tether_flutter.search import SPREAD
+
+# --method both: the search's first runs straddle the ROM's flutter point by this fraction either
+# side and the bracket is accepted at twice it, so a confirmation takes two runs. 1 %: the ROM
+# (Newmark-stepped structure) and the searches agreed within 0.9 % at five Mach numbers (README).
+CONFIRM = 0.01
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
@@ -80,7 +86,9 @@ def wind_off_modes(args, workdir):
     return os.path.join(folder, "modes.csv")
 
 
-def search(args, mach, mesh, estimate, frequency, extra, workdir):
+def search(args, mach, mesh, estimate, frequency, extra, workdir, spread=SPREAD, tolerance=None):
+    """The time-domain search from `estimate`: its first runs at estimate x (1 -+ spread), the
+    bracket narrowed to `tolerance` (default --tolerance)."""
     case = (f"{sys.executable} {os.path.join(HERE, 'agard_case.py')} --mach {mach} --vstar {{vstar}} "
             f"--duration {{duration}} --mesh-file {mesh} --structure {args.structure} "
             f"--plate-file {os.path.abspath(args.plate_file)} --build {os.path.abspath(args.build)} {extra}")
@@ -90,7 +98,8 @@ def search(args, mach, mesh, estimate, frequency, extra, workdir):
                "--workdir", workdir, "--history", os.path.join("structure-output", history), "--modal", "q*",
                "--time-column", "time", "--after", str(args.after), "--cycles", str(args.cycles),
                "--frequency", f"{frequency:.4f}", "--max-duration", str(args.max_duration),
-               "--factor", str(args.factor), "--tolerance", str(args.tolerance), "--jobs", str(args.jobs)]
+               "--factor", str(args.factor), "--tolerance", str(tolerance or args.tolerance), "--jobs", str(args.jobs),
+               "--estimate-spread", str(spread)]
     code = subprocess.call(command)
     if code != 0:
         sys.exit(f"agard: the search at M {mach} failed (exit {code}); its runs are in {workdir}")
@@ -326,7 +335,8 @@ def main():
                else "the doublet-lattice estimate" + (" at M 0.499 (subsonic only)" if mach >= 1 else ""))
         lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \
             "no flutter in the doublet lattice"
-        print(f"\nagard: M {mach:g}: starting at V* {start:.4f} ({how}; {lattice})", flush=True)
+        what = "the forced-motion run" if args.method in ("rom", "both") else "starting"
+        print(f"\nagard: M {mach:g}: {what} at V* {start:.4f} ({how}; {lattice})", flush=True)
         # the first records' mode: the lattice's crossing branch at the pair's lower run, or the
         # wind-off bending and torsion's harmonic mean without a lattice estimate; into the dip the
         # flutter mode slows below the lattice's (no shocks there): the previous Mach number's
@@ -342,6 +352,11 @@ def main():
         if args.method == "rom":
             summary = rom
             rows.append(rom_rows[-1])
+        elif args.method == "both":  # a confirmation: two runs straddling the ROM's point
+            print(f"agard: M {mach:g}: confirming the ROM's flutter V* {start:.4f} with runs at -+{100 * CONFIRM:g} %",
+                  flush=True)
+            summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"),
+                             spread=CONFIRM, tolerance=max(args.tolerance, 2 * CONFIRM))
         else:
             summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
             rows.append(row_of(mach, summary, time.time() - started, cheap if mach < 1 else None))

@@ -288,7 +288,8 @@ class Search:
         if self.args.start:
             return self.steps_from(self.args.start)
         if self.args.estimate:
-            return self.spaced(self.args.estimate * (1 - SPREAD), self.args.estimate * (1 + SPREAD))
+            spread = getattr(self.args, "estimate_spread", None) or SPREAD
+            return self.spaced(self.args.estimate * (1 - spread), self.args.estimate * (1 + spread))
         return self.steps_from(self.args.envelope[0])
 
     def hump_probe(self, below):

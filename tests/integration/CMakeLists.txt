@@ -46,6 +46,14 @@ add_test(NAME tutorial.isogai_quick_check
                  --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/isogai-quick-check)
 set_tests_properties(tutorial.isogai_quick_check PROPERTIES TIMEOUT 300 LABELS "integration")
 
+# The Isogai reduced-order model on the coarse mesh at M 0.3: one forced-noise run (and its half-
+# amplitude twin) and two coupled responses at the ROM's flutter V* -1 % / +1 %: damped / divergent
+# (tutorials/isogai-typical-section/rom_check.py).
+add_test(NAME tutorial.isogai_rom_check
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tutorials/isogai-typical-section/rom_check.py
+                 --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/isogai-rom-check)
+set_tests_properties(tutorial.isogai_rom_check PROPERTIES TIMEOUT 300 LABELS "integration")
+
 # The Isogai chain against linear theory: at M 0.3 on the thesis mesh, damped at 0.85 and
 # divergent at 0.98 times Theodorsen's flutter V* (two responses of ~4.5 min each, one at a time).
 add_test(NAME tutorial.isogai_low_mach_theodorsen

@@ -184,10 +184,9 @@ def check_typical_section():
     if stiff is None:
         check("section flutter, V* by stiffness", False, "no crossing below V* 2")
     else:
-        # the flutter frequency at the stiffness' scale there: omega_alpha vstar_ref / V*
-        w_alpha = omega_alpha * vstar_ref / stiff["vstar"]
+        # frequencies in the frame of the records' structure (the speed following V*)
         error_fixed = stiff["vstar"] / fixed["vstar"] - 1
-        ratio_fixed = stiff["frequency"] * 2 * math.pi / w_alpha
+        ratio_fixed = stiff["frequency"] * 2 * math.pi / omega_alpha
         check("section flutter V*, V* by stiffness at fixed mu",
               abs(error_fixed) < 2e-3 and abs(ratio_fixed / fixed["frequency_ratio_to_alpha"] - 1) < 2e-3,
               f"ROM V* {stiff['vstar']:.5f} at {ratio_fixed:.4f} w_a, Theodorsen-Jones {fixed['vstar']:.5f} at "

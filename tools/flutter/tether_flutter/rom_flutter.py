@@ -14,7 +14,8 @@ How V* varies (`by`): at fixed Mach number and speed either the density sets it 
 V* proportional to sqrt(rho), the experiment's sweep; V* = V*_ref sqrt(rho / rho_ref), V*_ref the
 records' own), or the structure's stiffness at fixed mass ratio (by="stiffness": V* proportional
 to 1/omega, so K scales by (V*_ref/V*)^2 and the structural damping C by V*_ref/V*, its damping
-ratios kept; the typical section's V* = U/(b omega_alpha sqrt(mu)) at Isogai's fixed mu). Both
+ratios kept; the typical section's V* = U/(b omega_alpha sqrt(mu)) at Isogai's fixed mu; its
+frequencies are reported for the records' structure with the speed following V*, frequency_scale). Both
 are exact similarity transformations of a sweep at fixed mass ratio or fixed stiffness: the
 aerodynamic model stays the one identified, at the records' speed and step.
 
@@ -196,8 +197,15 @@ def roots(model, structure, density_ratio):
     return out
 
 
-def _describe(s, shape):
-    return {"zeta": float(-s.real / abs(s)), "frequency": float(s.imag / (2 * np.pi)), "s": s,
+def frequency_scale(reference_vstar, vstar, by="density"):
+    """Factor from the coupled roots' frequencies to the reported ones: 1 for a density sweep; for a
+    stiffness sweep V*/V*_ref — the frequencies of the same problem with the records' structure at
+    the speed U_ref V*/V*_ref (Isogai's frame: the structure fixed, the speed following V*)."""
+    return vstar / reference_vstar if by == "stiffness" else 1.0
+
+
+def _describe(s, shape, scale=1.0):
+    return {"zeta": float(-s.real / abs(s)), "frequency": float(scale * s.imag / (2 * np.pi)), "s": s,
             "shape": [(float(c.real), float(c.imag)) for c in shape / (np.linalg.norm(shape) or 1.0)]}
 
 
@@ -245,7 +253,7 @@ def sweep(model, structure, reference_vstar, vstars, start=None, by="density"):
     branches = [{"name": f"mode {j + 1}", "points": []} for j in range(structure.size)]
     if not start and by == "stiffness":  # the first V* is the origin itself
         for j in range(structure.size):
-            branches[j]["points"].append((v0, _describe(*current[j])))
+            branches[j]["points"].append((v0, _describe(*current[j], frequency_scale(reference_vstar, v0, by))))
     # steps small enough (1/400 of the range from zero) that no root jumps to a neighbour
     count = max(10, int(round(400 * (vstars[-1] - v0) / vstars[-1])))
     path = sorted(set(np.linspace(v0, vstars[-1], count + 1)[1:]) | set(vstars) - {v0})
@@ -254,7 +262,7 @@ def sweep(model, structure, reference_vstar, vstars, start=None, by="density"):
         current = _follow(model, *at_vstar(structure, reference_vstar, v, by), current)
         if v in wanted:
             for j in range(structure.size):
-                branches[j]["points"].append((v, _describe(*current[j])))
+                branches[j]["points"].append((v, _describe(*current[j], frequency_scale(reference_vstar, v, by))))
     return branches
 
 
@@ -306,6 +314,7 @@ def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-1
     """Every mode's (zeta, frequency Hz) at vstar by the p-k iteration on the model's GAF."""
     n = structure.size
     structure, ratio = at_vstar(structure, reference_vstar, vstar, by)
+    scale = frequency_scale(reference_vstar, vstar, by)
     Minv, K, Cs = np.linalg.inv(structure.M), structure.K, structure.C
     out = []
     for s0, shape in structure.modes():
@@ -321,5 +330,5 @@ def p_k(model, structure, reference_vstar, vstar, iterations=100, tolerance=1e-1
                 omega = root.imag
                 break
             omega = root.imag
-        out.append({"zeta": float(-root.real / abs(root)), "frequency": float(root.imag / (2 * np.pi))})
+        out.append({"zeta": float(-root.real / abs(root)), "frequency": float(scale * root.imag / (2 * np.pi))})
     return out

@@ -316,7 +316,7 @@ def main():
     # The doublet lattice is subsonic only: above M 1 its estimate at M 0.499 stands in as the
     # wing's scale of V* for a first Mach number, and the ratio is taken as 1.
     estimates = {m: doublet_estimate.estimate(m if m < 1 else 0.499, modes) for m in args.mach}
-    if args.method == "rom":
+    if args.method in ("rom", "both"):
         # a linear model does not depend on the density it was identified at: every Mach number's
         # forced run at its own lattice estimate, all of them before the analysis, --jobs at a time
         if not args.start and None in estimates.values():
@@ -329,8 +329,9 @@ def main():
         if cheap is None and not (previous or args.start):
             sys.exit(f"agard: the doublet lattice finds no flutter at M {mach:g} up to 20 kg/m^3: give --start")
         ratio = cheap["vstar"] / previous[0] if previous and previous[0] and cheap and mach < 1 else 1.0
-        start = previous[1] * ratio if previous and args.method != "rom" else (args.start or cheap["vstar"])
-        how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if previous and args.method != "rom"
+        chained = previous and args.method == "time"
+        start = previous[1] * ratio if chained else (args.start or cheap["vstar"])
+        how = (f"M {previous[2]:g}'s flutter V* x the estimates' ratio" if chained
                else "--start" if args.start
                else "the doublet-lattice estimate" + (" at M 0.499 (subsonic only)" if mach >= 1 else ""))
         lattice = f"doublet lattice V* {cheap['vstar']:.4f} at {cheap['frequency_hz']:.2f} Hz" if cheap else \
@@ -359,6 +360,7 @@ def main():
                              spread=CONFIRM, tolerance=max(args.tolerance, 2 * CONFIRM))
         else:
             summary = search(args, mach, mesh, start, guess, extra, os.path.join(workdir, f"M{mach:.3f}"))
+        if args.method != "rom":
             rows.append(row_of(mach, summary, time.time() - started, cheap if mach < 1 else None))
         left = len(args.mach) - len(rows)
         if left:

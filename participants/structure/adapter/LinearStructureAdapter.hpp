@@ -5,20 +5,11 @@
 #include <functional>
 #include <string>
 
+#include "coupling-keys/CouplingSettings.hpp"
 #include "dynamics/StructuralInterface.hpp"
 #include "dynamics/TimeIntegrator.hpp"
 
 namespace tether::structure {
-
-struct CouplingSettings {
-  std::string configuration; // preCICE v3 XML
-  std::string participant;
-  std::string mesh;
-  std::string displacement = "Displacement";
-  std::string rotation = "Rotation"; // empty: not written
-  std::string force = "Force";
-  std::string moment = "Moment"; // empty: not read
-};
 
 // Called after every completed time window with the time, the integrator and the load applied.
 using WindowObserver = std::function<void(double time, const TimeIntegrator&, const Vector& load)>;

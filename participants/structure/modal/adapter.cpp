@@ -22,14 +22,6 @@ void runModalCoupled(const ModalSetup& setup, std::ostream& log) {
     setup.modes.points, setup.modes.triangles, displacementOperator(setup.modes),
         rotationOperator(setup.modes)
   };
-  CouplingSettings settings;
-  settings.configuration = setup.coupling.config;
-  settings.participant = setup.coupling.participant;
-  settings.mesh = setup.coupling.mesh;
-  settings.displacement = setup.coupling.displacement;
-  settings.rotation = setup.coupling.rotation;
-  settings.force = setup.coupling.force;
-  settings.moment = setup.coupling.moment;
 
   ModalHistory history(setup, log);
   history.record(*integrator);
@@ -37,7 +29,7 @@ void runModalCoupled(const ModalSetup& setup, std::ostream& log) {
   if (forced)
     forces = std::make_unique<GeneralizedForceHistory>(setup);
   runCoupledStructure(
-      *integrator, interface, settings,
+      *integrator, interface, setup.coupling,
       [&](double time, const TimeIntegrator& state, const Vector& load) {
         history.record(state);
         // the load read at the window's start answers the motion of the window's start

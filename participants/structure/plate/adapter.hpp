@@ -6,6 +6,7 @@
 #include "InputFile.hpp"
 #include "dynamics/StructuralInterface.hpp"
 #include "dynamics/TimeIntegrator.hpp"
+#include "plate/PlateInput.hpp"
 
 namespace tether::structure {
 

@@ -35,7 +35,7 @@ Row rowOf(const SectionRun& run) {
 
 class Interface {
 public:
-  Interface(Participant& participant, const SectionCoupling& settings, double elasticAxisX)
+  Interface(Participant& participant, const CouplingSettings& settings, double elasticAxisX)
       : p_(participant), c_(settings) {
     dimensions_ = p_.getMeshDimensions(c_.mesh);
     std::vector<double> position(dimensions_, 0.0);
@@ -76,7 +76,7 @@ private:
   }
 
   Participant& p_;
-  const SectionCoupling& c_;
+  const CouplingSettings& c_;
   int dimensions_ = 2, rotationComponents_ = 1;
   VertexID vertex_[1] = {0};
 };
@@ -96,7 +96,7 @@ void runCoupled(const SectionSetup& setup, std::ostream& log) {
   if (run.prescribedSignal())
     record = std::make_unique<SectionForcedRecord>(forcedRecordPath(setup.csv), run.section());
   bool windowStart = true;
-  Participant participant(setup.coupling.participant, setup.coupling.config, 0, 1);
+  Participant participant(setup.coupling.participant, setup.coupling.configuration, 0, 1);
   Interface interface(participant, setup.coupling, run.section().elasticAxisX());
 
   const auto loadsAt = [&](double t) {

@@ -13,41 +13,38 @@ namespace tether::structure {
 using participant::InputFile;
 
 const std::map<std::string, std::string>& modalInputKeys() {
-  static const std::map<std::string, std::string> keys = {
-      {"modes.file", ""},
-      {"modes.format", "yates"},       // yates or csv
-      {"modes.select", "-"},           // e.g. "1 2 3 4" or "1-4"; yates: 1-4, csv: all
-      {"modes.frequencies", "-"},      // Hz, one per selected mode
-      {"modes.generalized_mass", "-"}, // kg, yates only: one value or one per mode
-      {"modes.damping", "-"},          // zeta: one value or one per mode
-      {"time.step", ""},               // s
-      {"time.steps", "1000"},          // standalone
-      {"integrator", "newmark3"},      // newmark3 or generalized-alpha
-      {"integrator.rho_infinity", "0.8"},
-      {"initial.displacement", "-"}, // modal coordinates, one per mode
-      {"initial.velocity", "-"},     // 1/s, one per mode
-      {"load.type", "none"},         // none, impulse or constant (standalone)
-      {"load.position", "-"},        // m: the force acts at the nearest point
-      {"load.force", "-"},           // N, global components
-      {"load.duration", "-"},        // s, impulse
-      {"output.directory", "output/modal"},
-      {"output.monitor", "-"}, // m: the point whose displacement is written
-      {"output.every", "1"},
-      {"output.print_every", "100"},
-      {"coupling.config", "-"},
-      {"coupling.participant", "Structure"},
-      {"coupling.mesh", "Structure-Mesh"},
-      {"coupling.displacement", "Displacement"},
-      {"coupling.rotation", "Rotation"}, // none: not written
-      {"coupling.force", "Force"},
-      {"coupling.moment", "Moment"}, // none: not read
-      {"forced.signal", "none"},     // none, pulse or noise: prescribed motion (coupled)
-      {"forced.modes", "-"},         // mode numbers that move; pulse: one, noise: default all
-      {"forced.amplitude", "-"},     // modal coordinate
-      {"forced.width", "-"},         // s: pulse length or noise knot spacing
-      {"forced.start", "0"},         // s
-      {"forced.seed", "1"},          // noise
-  };
+  static const std::map<std::string, std::string> keys = [] {
+    std::map<std::string, std::string> k = {
+        {"modes.file", ""},
+        {"modes.format", "yates"},       // yates or csv
+        {"modes.select", "-"},           // e.g. "1 2 3 4" or "1-4"; yates: 1-4, csv: all
+        {"modes.frequencies", "-"},      // Hz, one per selected mode
+        {"modes.generalized_mass", "-"}, // kg, yates only: one value or one per mode
+        {"modes.damping", "-"},          // zeta: one value or one per mode
+        {"time.step", ""},               // s
+        {"time.steps", "1000"},          // standalone
+        {"integrator", "newmark3"},      // newmark3 or generalized-alpha
+        {"integrator.rho_infinity", "0.8"},
+        {"initial.displacement", "-"}, // modal coordinates, one per mode
+        {"initial.velocity", "-"},     // 1/s, one per mode
+        {"load.type", "none"},         // none, impulse or constant (standalone)
+        {"load.position", "-"},        // m: the force acts at the nearest point
+        {"load.force", "-"},           // N, global components
+        {"load.duration", "-"},        // s, impulse
+        {"output.directory", "output/modal"},
+        {"output.monitor", "-"}, // m: the point whose displacement is written
+        {"output.every", "1"},
+        {"output.print_every", "100"},
+        {"forced.signal", "none"}, // none, pulse or noise: prescribed motion (coupled)
+        {"forced.modes", "-"},     // mode numbers that move; pulse: one, noise: default all
+        {"forced.amplitude", "-"}, // modal coordinate
+        {"forced.width", "-"},     // s: pulse length or noise knot spacing
+        {"forced.start", "0"},     // s
+        {"forced.seed", "1"},      // noise
+    };
+    addCouplingKeys(k, modalCouplingKeys);
+    return k;
+  }();
   return keys;
 }
 
@@ -137,10 +134,6 @@ public:
   Eigen::Vector3d point(const std::string& key) const {
     const auto v = in_.vector3(key);
     return {v[0], v[1], v[2]};
-  }
-  std::string optionalName(const std::string& key) const {
-    const std::string name = in_.text(key);
-    return name == "none" ? std::string() : name;
   }
 
 private:
@@ -336,14 +329,7 @@ ModalSetup readModalInput(const std::string& path) {
   }
 
   // Coupled, the load.* force is added to the fluid's (the thesis' impulse start, §5.3).
-  if (r.given("coupling.config"))
-    s.coupling.config = in.path("coupling.config");
-  s.coupling.participant = in.text("coupling.participant");
-  s.coupling.mesh = in.text("coupling.mesh");
-  s.coupling.displacement = in.text("coupling.displacement");
-  s.coupling.rotation = r.optionalName("coupling.rotation");
-  s.coupling.force = in.text("coupling.force");
-  s.coupling.moment = r.optionalName("coupling.moment");
+  s.coupling = readCouplingKeys(in, modalCouplingKeys);
   readExcitation(r, s);
   return s;
 }

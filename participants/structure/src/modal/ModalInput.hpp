@@ -2,6 +2,8 @@
 // The modal participant's input file (key = value, participant::InputFile; every key is
 // documented in participants/structure/README.md, "Modal model"). Everything is SI.
 #include <map>
+
+#include "coupling-keys/CouplingSettings.hpp"
 #include <string>
 #include <vector>
 
@@ -21,12 +23,6 @@ struct ModalLoad {
   double duration = 0; // s (impulse): acts at the time levels t < duration
 };
 
-struct ModalCoupling {
-  std::string config;                                                   // empty: standalone
-  std::string participant, mesh, displacement, rotation, force, moment; // rotation/moment "" = off
-  bool enabled() const { return !config.empty(); }
-};
-
 struct ModalSetup {
   ModeSet modes;                // the selected modes, frequencies and damping applied
   std::vector<int> modeNumbers; // their numbers in the mode file (1-based), for output headers
@@ -40,9 +36,13 @@ struct ModalSetup {
   std::string outputDirectory; // relative paths are taken from the input file's folder
   int outputEvery = 1;         // history row every n steps
   int printEvery = 100;        // progress line every n steps (0: none)
-  ModalCoupling coupling;
-  ModalExcitation excitation; // forced.*: prescribed motion (coupled only), loads only recorded
+  CouplingSettings coupling;   // rotation/moment "" = off
+  ModalExcitation excitation;  // forced.*: prescribed motion (coupled only), loads only recorded
 };
+
+// The modal model's coupling.* keys: rotations and moments may be switched off (none), e.g. for
+// mode tables without rotations.
+inline constexpr CouplingKeyOptions modalCouplingKeys{.rotationMayBeNone = true};
 
 // Every accepted key with its default ("" = required, "-" = not given).
 const std::map<std::string, std::string>& modalInputKeys();

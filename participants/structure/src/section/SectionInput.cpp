@@ -11,64 +11,60 @@ namespace tether::structure {
 using participant::InputFile;
 
 const std::map<std::string, std::string>& sectionInputKeys() {
-  static const std::map<std::string, std::string> keys = {
-      {"section.parameters", "nondimensional"}, // nondimensional or dimensional
-      {"section.semichord", ""},                // b [m]
-      {"section.a", ""},                        // elastic axis, semichords aft of mid-chord
-      // non-dimensional (thesis eqs. 2.9-2.12)
-      {"section.x_alpha", "-"},
-      {"section.r_alpha2", "-"},
-      {"section.frequency_ratio", "-"}, // omega_h / omega_alpha
-      {"section.mass_ratio", "-"},      // mu
-      {"section.density", "-"},         // rho [kg/m³]
-      {"section.omega_alpha", "-"},     // [rad/s]; or omega_h; or speed_index with speed
-      {"section.omega_h", "-"},
-      {"section.speed_index", "-"}, // V* = U / (b omega_alpha sqrt(mu))
-      {"section.speed", "-"},       // U [m/s]
-      // dimensional, per unit span
-      {"section.mass", "-"},
-      {"section.static_moment", "-"},
-      {"section.inertia", "-"},
-      {"section.k_h", "-"},
-      {"section.k_alpha", "-"},
-      // structural damping ratios of the uncoupled DOFs
-      {"section.zeta_h", "0"},
-      {"section.zeta_alpha", "0"},
-      {"time.integrator", "newmark3"}, // newmark3 or generalized-alpha
-      {"time.rho_infinity", "0.8"},
-      {"time.dt", "-"},               // [s]; else from steps_per_period
-      {"time.steps_per_period", "-"}, // of the uncoupled plunge frequency (thesis); 100
-      {"time.steps", "1000"},
-      {"initial.h", "0"},              // [m], positive down
-      {"initial.alpha", "0"},          // [deg], nose-up
-      {"initial.h_velocity", "0"},     // [m/s]
-      {"initial.alpha_velocity", "0"}, // [deg/s]
-      {"load.lift", "0"},              // [N/m], up
-      {"load.moment", "0"},            // [N m/m], nose-up about the elastic axis
-      {"load.lift_amplitude", "0"},
-      {"load.moment_amplitude", "0"},
-      {"load.frequency", "0"},    // [rad/s]
-      {"forcing.mode", "none"},   // none, pitch or plunge
-      {"forcing.amplitude", "1"}, // [deg] for pitch, [m] for plunge
-      {"forcing.frequency", "-"}, // [rad/s]; default omega_h
-      {"forcing.cycles", "3"},
-      {"forced.signal", "none"},       // none, pulse or noise: the whole run prescribed
-      {"forced.h_amplitude", "0"},     // [m]
-      {"forced.alpha_amplitude", "0"}, // [deg]
-      {"forced.width", "-"},           // [s]: the pulse's length or the noise's knot spacing
-      {"forced.start", "0"},           // [s]
-      {"forced.seed", "1"},
-      {"output.csv", "section.csv"},
-      {"output.print_every", "100"},
-      {"coupling.config", "-"},
-      {"coupling.participant", "Structure"},
-      {"coupling.mesh", "Structure-Mesh"},
-      {"coupling.displacement", "Displacement"},
-      {"coupling.rotation", "Rotation"},
-      {"coupling.force", "Force"},
-      {"coupling.moment", "Moment"},
-      {"coupling.span", "1"},
-  };
+  static const std::map<std::string, std::string> keys = [] {
+    std::map<std::string, std::string> k = {
+        {"section.parameters", "nondimensional"}, // nondimensional or dimensional
+        {"section.semichord", ""},                // b [m]
+        {"section.a", ""},                        // elastic axis, semichords aft of mid-chord
+        // non-dimensional (thesis eqs. 2.9-2.12)
+        {"section.x_alpha", "-"},
+        {"section.r_alpha2", "-"},
+        {"section.frequency_ratio", "-"}, // omega_h / omega_alpha
+        {"section.mass_ratio", "-"},      // mu
+        {"section.density", "-"},         // rho [kg/m³]
+        {"section.omega_alpha", "-"},     // [rad/s]; or omega_h; or speed_index with speed
+        {"section.omega_h", "-"},
+        {"section.speed_index", "-"}, // V* = U / (b omega_alpha sqrt(mu))
+        {"section.speed", "-"},       // U [m/s]
+        // dimensional, per unit span
+        {"section.mass", "-"},
+        {"section.static_moment", "-"},
+        {"section.inertia", "-"},
+        {"section.k_h", "-"},
+        {"section.k_alpha", "-"},
+        // structural damping ratios of the uncoupled DOFs
+        {"section.zeta_h", "0"},
+        {"section.zeta_alpha", "0"},
+        {"time.integrator", "newmark3"}, // newmark3 or generalized-alpha
+        {"time.rho_infinity", "0.8"},
+        {"time.dt", "-"},               // [s]; else from steps_per_period
+        {"time.steps_per_period", "-"}, // of the uncoupled plunge frequency (thesis); 100
+        {"time.steps", "1000"},
+        {"initial.h", "0"},              // [m], positive down
+        {"initial.alpha", "0"},          // [deg], nose-up
+        {"initial.h_velocity", "0"},     // [m/s]
+        {"initial.alpha_velocity", "0"}, // [deg/s]
+        {"load.lift", "0"},              // [N/m], up
+        {"load.moment", "0"},            // [N m/m], nose-up about the elastic axis
+        {"load.lift_amplitude", "0"},
+        {"load.moment_amplitude", "0"},
+        {"load.frequency", "0"},    // [rad/s]
+        {"forcing.mode", "none"},   // none, pitch or plunge
+        {"forcing.amplitude", "1"}, // [deg] for pitch, [m] for plunge
+        {"forcing.frequency", "-"}, // [rad/s]; default omega_h
+        {"forcing.cycles", "3"},
+        {"forced.signal", "none"},       // none, pulse or noise: the whole run prescribed
+        {"forced.h_amplitude", "0"},     // [m]
+        {"forced.alpha_amplitude", "0"}, // [deg]
+        {"forced.width", "-"},           // [s]: the pulse's length or the noise's knot spacing
+        {"forced.start", "0"},           // [s]
+        {"forced.seed", "1"},
+        {"output.csv", "section.csv"},
+        {"output.print_every", "100"},
+    };
+    addCouplingKeys(k, sectionCouplingKeys);
+    return k;
+  }();
   return keys;
 }
 
@@ -302,15 +298,7 @@ SectionSetup readSectionInput(const std::string& path) {
   if (s.printEvery < 0)
     r.fail("output.print_every", "must not be negative (0: no progress lines)");
 
-  if (r.given("coupling.config"))
-    s.coupling.config = in.path("coupling.config");
-  s.coupling.participant = in.text("coupling.participant");
-  s.coupling.mesh = in.text("coupling.mesh");
-  s.coupling.displacement = in.text("coupling.displacement");
-  s.coupling.rotation = in.text("coupling.rotation");
-  s.coupling.force = in.text("coupling.force");
-  s.coupling.moment = in.text("coupling.moment");
-  s.coupling.span = r.positive("coupling.span");
+  s.coupling = readCouplingKeys(in, sectionCouplingKeys);
   return s;
 }
 

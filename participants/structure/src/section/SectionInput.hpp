@@ -5,20 +5,15 @@
 #include <map>
 #include <string>
 
+#include "coupling-keys/CouplingSettings.hpp"
 #include "section/SectionRun.hpp"
 #include "section/TypicalSection.hpp"
 
 namespace tether::structure {
 
-struct SectionCoupling {
-  std::string config; // empty: standalone
-  std::string participant = "Structure";
-  std::string mesh = "Structure-Mesh";
-  std::string displacement = "Displacement", rotation = "Rotation";
-  std::string force = "Force", moment = "Moment";
-  double span = 1; // the fluid's loads are divided by it (a 3D slab of this span -> per unit span)
-  bool enabled() const { return !config.empty(); }
-};
+// The section's coupling.* keys: it always exchanges rotations and moments (the rigid link),
+// and takes coupling.span.
+inline constexpr CouplingKeyOptions sectionCouplingKeys{.rotationMayBeNone = false, .span = true};
 
 struct SectionSetup {
   SectionProperties properties;
@@ -31,7 +26,7 @@ struct SectionSetup {
   PrescribedSignal prescribed; // forced.*: the whole run prescribed (excludes `forcing`)
   std::string csv;             // output path (relative to the input file's folder)
   int printEvery = 100;
-  SectionCoupling coupling;
+  CouplingSettings coupling;
 };
 
 // Every accepted key with its default ("" = required, "-" = not given).

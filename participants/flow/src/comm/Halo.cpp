@@ -1,4 +1,4 @@
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <cstring>
 #include <map>

@@ -8,7 +8,7 @@
 // hierarchy set up once here, only the right-hand side changes per solve.
 // PETSc options prefix "deform_" (e.g. -deform_ksp_monitor, -deform_pc_hypre_boomeramg_...).
 #include "mesh/DualMesh.hpp"
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <petscksp.h>
 

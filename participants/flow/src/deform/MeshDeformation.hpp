@@ -17,7 +17,7 @@
 #include "deform/DeformationNodes.hpp"
 #include "mesh/DualMesh.hpp"
 #include "mesh/VolumeMesh.hpp"
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <memory>
 #include <string>

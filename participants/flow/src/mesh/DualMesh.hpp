@@ -5,7 +5,7 @@
 // dual cell, each boundary node the outward area vector of its share of every boundary face.
 // Closure holds for every node: sum_j n_ij + sum_boundary n_i = 0 (tested).
 #include "mesh/VolumeMesh.hpp"
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <array>
 #include <vector>

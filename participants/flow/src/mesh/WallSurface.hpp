@@ -3,7 +3,7 @@
 // nodes of the boundary faces on the given markers (numbered locally, in ascending mesh-node
 // order) and their connectivity, edges in 2D, triangles in 3D (quads split along 0-2).
 #include "mesh/VolumeMesh.hpp"
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <array>
 #include <string>

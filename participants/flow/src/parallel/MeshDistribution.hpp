@@ -4,7 +4,7 @@
 // local mesh per rank — the cells touching the rank's nodes, so one ghost layer — and sends each
 // rank its piece. Afterwards no rank holds the global mesh.
 #include "mesh/VolumeMesh.hpp"
-#include "parallel/Halo.hpp"
+#include "comm/Halo.hpp"
 
 #include <cstdint>
 #include <string>

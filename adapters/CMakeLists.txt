@@ -3,7 +3,6 @@
 # and the Python headers are there (TETHER_HAVE_PYTHON).
 add_subdirectory(c)
 add_subdirectory(precice-compat)
-add_subdirectory(calculix)
 if(TETHER_HAVE_FORTRAN)
   add_subdirectory(fortran)
 endif()

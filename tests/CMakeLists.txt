@@ -58,9 +58,10 @@ endif()
 
 # CalculiX (S8R) against the native plate solver on the same 24 x 40 quadrilateral AGARD plate:
 # modes 1-4 within 2 % in frequency, MAC of shapes and rotations, mass normalization.
-add_test(NAME adapters.calculix_modes_match_native_plate
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/adapters/calculix/tests/check_modes.py
+add_test(NAME structure.calculix_modes_match_native_plate
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/participants/structure/tools/calculix/tests/check_modes.py
                  --build ${PROJECT_BINARY_DIR} --workdir ${CMAKE_CURRENT_BINARY_DIR}/calculix-check-modes)
-set_tests_properties(adapters.calculix_modes_match_native_plate PROPERTIES TIMEOUT 300 LABELS "integration")
-tether_add_test_executable(test-calculix unit calculix/CalculixAdapterTest.cpp)
-target_link_libraries(test-calculix PRIVATE calculix_adapter)
+set_tests_properties(structure.calculix_modes_match_native_plate PROPERTIES TIMEOUT 300 LABELS "integration")
+tether_add_test_executable(test-calculix unit
+                           ${PROJECT_SOURCE_DIR}/participants/structure/tools/calculix/tests/CalculixModesTest.cpp)
+target_link_libraries(test-calculix PRIVATE calculix_modes)

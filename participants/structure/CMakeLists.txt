@@ -37,3 +37,6 @@ foreach(tool_source ${tool_sources})
   target_compile_definitions(${tool} PRIVATE TETHER_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/participants/flow/data/airfoils")
   install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+# The CalculiX mode-table pre-processor (tools/calculix: calculix-modes).
+add_subdirectory(tools/calculix)

@@ -132,7 +132,7 @@ def modal_input(args):
 
 def mode_table_input(args):
     # A mode table with rotations and triangles — the plate's own modes (structure-plate analysis =
-    # modes) or CalculiX's (adapters/calculix, calculix-modes) — couples like the plate
+    # modes) or CalculiX's (calculix-modes, participants/structure/tools/calculix) — couples like the plate
     # (node-to-element with rotations).
     return modes_input(args, "plate modes" if args.structure == "plate-modes" else "CalculiX modes",
                        f"modes.file = {os.path.abspath(args.modes_file)}\nmodes.format = csv\n")

@@ -67,7 +67,7 @@ def calculix_modes(args, workdir):
     plate = os.path.join(folder, "agard-plate-12x20-quads-spain-g12.bdf")
     subprocess.run([os.path.join(build, "participants", "structure", "make-agard-plate"), "--quads",
                     "--material", "spain", "--fit-parameters", "G12", plate], check=True)
-    subprocess.run([os.path.join(build, "adapters", "calculix", "calculix-modes"), "--plate", plate,
+    subprocess.run([os.path.join(build, "participants", "structure", "tools", "calculix", "calculix-modes"), "--plate", plate,
                     "--out", folder, "--modes", str(args.calculix_modes)], check=True)
     return modes
 

@@ -31,7 +31,7 @@ def main():
     os.makedirs(ccx)
     subprocess.run([os.path.join(args.build, "participants", "structure", "make-agard-plate"), "--quads",
                     "--material", "spain", plate], check=True, stdout=subprocess.DEVNULL, timeout=60)
-    subprocess.run([os.path.join(args.build, "adapters", "calculix", "calculix-modes"), "--plate", plate,
+    subprocess.run([os.path.join(args.build, "participants", "structure", "tools", "calculix", "calculix-modes"), "--plate", plate,
                     "--out", ccx, "--modes", "4"], check=True, stdout=subprocess.DEVNULL, timeout=120)
     for structure, column in (("plate", "w_240"), ("modal", "uz"), ("calculix", "uz")):
         out = os.path.join(args.workdir, structure)

@@ -1,7 +1,7 @@
 // The CalculiX adapter's pieces without CalculiX: the mesh it writes (mid-side nodes shared,
 // triangles refused with the fix), the rotations it derives from displacement shapes (exact for a
 // linear field, for S8R and S4), and the readers of CalculiX's .dat and .frd files on excerpts of
-// real output. The whole chain against ccx: adapters/calculix/tests/check_modes.py.
+// real output. The whole chain against ccx: tests/check_modes.py beside it.
 #include "CalculixDeck.hpp"
 #include "CalculixResults.hpp"
 #include "ModeSlopes.hpp"
@@ -50,7 +50,7 @@ std::string writeFile(const std::string& name, const std::string& text) {
 
 } // namespace
 
-TEST(CalculixAdapter, S8RMeshSharesMidsideNodesBetweenNeighbours) {
+TEST(CalculixModes, S8RMeshSharesMidsideNodesBetweenNeighbours) {
   const structure::ShellModel model = plate(2, 1);
   const calculix::CalculixMesh mesh = calculix::calculixMesh(model, calculix::ShellElement::S8R);
   EXPECT_EQ(mesh.cornerCount, 6);
@@ -61,7 +61,7 @@ TEST(CalculixAdapter, S8RMeshSharesMidsideNodesBetweenNeighbours) {
   EXPECT_EQ(calculix::calculixMesh(model, calculix::ShellElement::S4).nodes.size(), 6u);
 }
 
-TEST(CalculixAdapter, TrianglesAreRefusedWithTheFix) {
+TEST(CalculixModes, TrianglesAreRefusedWithTheFix) {
   structure::ShellModel model = plate(1, 1);
   model.elements[0].nodes.pop_back();
   model.elements[0].thickness.pop_back();
@@ -74,7 +74,7 @@ TEST(CalculixAdapter, TrianglesAreRefusedWithTheFix) {
   }
 }
 
-TEST(CalculixAdapter, RotationsOfALinearFieldAreExact) {
+TEST(CalculixModes, RotationsOfALinearFieldAreExact) {
   // w = 0.3 x - 0.2 y, u = -0.1 y, v = 0.1 x (a rigid rotation about z of 0.1): theta =
   // (dw/dy, -dw/dx, (dv/dx - du/dy) / 2) = (-0.2, -0.3, 0.1) at every node, on a skewed mesh.
   for (auto kind : {calculix::ShellElement::S8R, calculix::ShellElement::S4}) {
@@ -92,7 +92,7 @@ TEST(CalculixAdapter, RotationsOfALinearFieldAreExact) {
   }
 }
 
-TEST(CalculixAdapter, ReadsFrequenciesFromTheDatFile) {
+TEST(CalculixModes, ReadsFrequenciesFromTheDatFile) {
   // The table as ccx 2.20 writes it (tests/calculix: from a cantilever plate run).
   const std::string dat = writeFile("tether-ccx-test.dat", R"(
      E I G E N V A L U E   O U T P U T
@@ -111,7 +111,7 @@ TEST(CalculixAdapter, ReadsFrequenciesFromTheDatFile) {
                std::runtime_error);
 }
 
-TEST(CalculixAdapter, ReadsModeShapesFromTheFrdFileSkippingExpandedNodes) {
+TEST(CalculixModes, ReadsModeShapesFromTheFrdFileSkippingExpandedNodes) {
   const std::string frd = writeFile("tether-ccx-test.frd",
                                     R"(    1PSTEP                         1           1           1
   100CL  101 5.073894252         203                     2    1MODAL      1
@@ -134,7 +134,7 @@ TEST(CalculixAdapter, ReadsModeShapesFromTheFrdFileSkippingExpandedNodes) {
   EXPECT_DOUBLE_EQ(modes[1](0), 0.0);
 }
 
-TEST(CalculixAdapter, ACurvedShellIsRefused) {
+TEST(CalculixModes, ACurvedShellIsRefused) {
   structure::ShellModel model = plate(2, 1);
   model.nodes.back().z() = 0.01; // one grid out of the plane
   EXPECT_THROW(

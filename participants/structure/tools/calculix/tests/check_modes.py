@@ -62,7 +62,7 @@ def main():
                 f"output.directory = {work}/native\n")
     subprocess.run([os.path.join(structure, "structure-plate"), os.path.join(work, "native.in")],
                    check=True, stdout=subprocess.DEVNULL)
-    subprocess.run([os.path.join(build, "adapters", "calculix", "calculix-modes"), "--plate", plate,
+    subprocess.run([os.path.join(build, "participants", "structure", "tools", "calculix", "calculix-modes"), "--plate", plate,
                     "--out", os.path.join(work, "calculix"), "--element", args.element, "--modes", "6"],
                    check=True)
 

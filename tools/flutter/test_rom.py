@@ -122,23 +122,9 @@ class TheodorsenSection:
         return out
 
 
-def fixed_speed_flutter(reduced_speed, **section):
-    """Theodorsen-Jones flutter at fixed U / (b omega_alpha), the density (mu) varying with V*:
-    mu = (reduced_speed / V*)^2, as in a density sweep."""
-    damping = lambda v: theodorsen.least_damping(v, mass_ratio=(reduced_speed / v) ** 2, **section)
-    low = 0.2
-    high = low
-    while damping(high)[0] > 0:
-        low, high = high, high + 0.01
-    while high - low > 1e-9:
-        middle = 0.5 * (low + high)
-        low, high = (middle, high) if damping(middle)[0] > 0 else (low, middle)
-    return {"vstar": 0.5 * (low + high), "frequency_ratio_to_alpha": damping(0.5 * (low + high))[1]}
-
-
-def fixed_mass_ratio_flutter(mass_ratio, **section):
-    """Theodorsen-Jones flutter at fixed mu (V* by omega_alpha), by bisection of the least damping."""
-    damping = lambda v: theodorsen.least_damping(v, mass_ratio=mass_ratio, **section)
+def first_zero(damping):
+    """The lowest V* above 0.2 where damping(v)[0] (the least damping) changes sign, by a scan in
+    steps of 0.01 and bisection to 1e-9: {vstar, frequency_ratio_to_alpha}."""
     low = high = 0.2
     while damping(high)[0] > 0:
         low, high = high, high + 0.01
@@ -146,6 +132,17 @@ def fixed_mass_ratio_flutter(mass_ratio, **section):
         middle = 0.5 * (low + high)
         low, high = (middle, high) if damping(middle)[0] > 0 else (low, middle)
     return {"vstar": 0.5 * (low + high), "frequency_ratio_to_alpha": damping(0.5 * (low + high))[1]}
+
+
+def fixed_speed_flutter(reduced_speed, **section):
+    """Theodorsen-Jones flutter at fixed U / (b omega_alpha), the density (mu) varying with V*:
+    mu = (reduced_speed / V*)^2, as in a density sweep."""
+    return first_zero(lambda v: theodorsen.least_damping(v, mass_ratio=(reduced_speed / v) ** 2, **section))
+
+
+def fixed_mass_ratio_flutter(mass_ratio, **section):
+    """Theodorsen-Jones flutter at fixed mu (V* by omega_alpha)."""
+    return first_zero(lambda v: theodorsen.least_damping(v, mass_ratio=mass_ratio, **section))
 
 
 def check_typical_section():

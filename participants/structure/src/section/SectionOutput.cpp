@@ -6,14 +6,22 @@
 #include <stdexcept>
 
 namespace tether::structure {
+namespace {
 
-SectionCsv::SectionCsv(const std::string& path) {
+// Opens `path` for writing, its folder created; throws naming `what` if it cannot.
+void openOutput(std::ofstream& out, const std::string& path, const char* what) {
   const std::filesystem::path p(path);
   if (p.has_parent_path())
     std::filesystem::create_directories(p.parent_path());
-  out_.open(path);
-  if (!out_)
-    throw std::runtime_error(path + ": cannot write the CSV output");
+  out.open(path);
+  if (!out)
+    throw std::runtime_error(path + ": cannot write the " + what);
+}
+
+} // namespace
+
+SectionCsv::SectionCsv(const std::string& path) {
+  openOutput(out_, path, "CSV output");
   out_ << "t,h,alpha,h_dot,alpha_dot,L,M_ea\n";
   out_.precision(12);
 }
@@ -24,12 +32,7 @@ std::string forcedRecordPath(const std::string& csvPath) {
 
 SectionForcedRecord::SectionForcedRecord(const std::string& path, const TypicalSection& section)
     : path_(path) {
-  const std::filesystem::path p(path);
-  if (p.has_parent_path())
-    std::filesystem::create_directories(p.parent_path());
-  out_.open(path);
-  if (!out_)
-    throw std::runtime_error(path + ": cannot write the forced-motion record");
+  openOutput(out_, path, "forced-motion record");
   out_.precision(17); // the structure a flutter model is built with: every digit
   const SecondOrderSystem system = section.system();
   const std::pair<const char*, const SparseMatrix*> matrices[] = {

@@ -189,11 +189,8 @@ def check_typical_section():
               f"ROM V* {stiff['vstar']:.5f} at {ratio_fixed:.4f} w_a, Theodorsen-Jones {fixed['vstar']:.5f} at "
               f"{fixed['frequency_ratio_to_alpha']:.4f} w_a ({100 * error_fixed:+.3f} %); the density sweep's "
               f"{rom['vstar']:.5f} differs (mu varies there)")
-        # the command line identifies with the default ERA tolerance (order 7 here, not 8): compare
-        # it with the library at the same settings
-        default = rom_identify.identify(records, dt=dt, density=rho_ref, arx_order=8)
-        check_section_command_line(records, structure, dt, rho_ref, vstar_ref,
-                                   rom_flutter.flutter_point(default, structure, vstar_ref, vmax=2.0, by="stiffness"))
+        # the command line at the library's tolerance (the default 1e-6 keeps order 7 of 8 here)
+        check_section_command_line(records, structure, dt, rho_ref, vstar_ref, stiff)
     pk = rom_flutter.p_k(model, structure, vstar_ref, rom["vstar"])
     least = min(pk, key=lambda m: m["zeta"])
     check("section p-k at the ROM's flutter point", abs(least["zeta"]) < 2e-4 and
@@ -203,7 +200,7 @@ def check_typical_section():
 
 def check_section_command_line(records, structure, dt, density, vstar_ref, expected):
     """The typical section's record format (full matrices, q = h, alpha) through `tether-flutter rom
-    --vstar-by stiffness`: the same flutter point as the library call with the same settings."""
+    --vstar-by stiffness --era-tolerance 1e-9`: the same flutter point as the library call."""
     import json
     import os
     import subprocess
@@ -222,7 +219,8 @@ def check_section_command_line(records, structure, dt, density, vstar_ref, expec
                     f.write(f"{k * dt!r}," + ",".join(repr(float(x)) for x in row) + "\n")
         tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tether-flutter")
         out = subprocess.run([tool, "rom", *paths, "--density", repr(density), "--vstar", repr(vstar_ref),
-                              "--vstar-by", "stiffness", "--vmax", "2", "--out", os.path.join(folder, "rom")],
+                              "--vstar-by", "stiffness", "--vmax", "2", "--era-tolerance", "1e-9",
+                              "--out", os.path.join(folder, "rom")],
                              capture_output=True, text=True, timeout=300)
         found = json.loads(out.stdout)["flutter"] if out.returncode == 0 else None
         check("section record format and --vstar-by stiffness", found is not None and

@@ -19,31 +19,32 @@ def _gaf_change(a, b, frequencies):
     return float(max(np.abs(a.gaf(f) - b.gaf(f)).max() for f in frequencies) / scale)
 
 
-def identify_records(records, density, arx_order, until=None):
+def identify_records(records, density, arx_order, until=None, tolerance=rom_identify.ERA_TOLERANCE):
     data = [r.identification_data(until) for r in records]
     dts = {round(r.dt, 12) for r in records}
     if len(dts) != 1:
         raise ValueError(f"the records have different time steps: {sorted(dts)}")
-    return rom_identify.identify(data, records[0].dt, density, arx_order)
+    return rom_identify.identify(data, records[0].dt, density, arx_order, tolerance=tolerance)
 
 
 def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60, linearity_records=None,
-            integrator="exact", until=None, by="density"):
-    """by: what sets V* — "density" (fixed structure) or "stiffness" (fixed mass ratio); rom_flutter."""
+            integrator="exact", until=None, by="density", tolerance=rom_identify.ERA_TOLERANCE):
+    """by: what sets V* — "density" (fixed structure) or "stiffness" (fixed mass ratio); rom_flutter.
+    tolerance: ERA keeps the Hankel singular values above it times the largest."""
     structure = records[0].structure(integrator)
     for r in records[1:] + (linearity_records or []):
         other = r.structure(integrator)
         if not (np.allclose(other.M, structure.M) and np.allclose(other.K, structure.K)):
             raise ValueError(f"{r.path} and {records[0].path} have different structures")
-    model = identify_records(records, density, arx_order, until)
+    model = identify_records(records, density, arx_order, until, tolerance)
     if not model.is_stable():
         raise ValueError(f"the identified aerodynamic model is unstable (ARX order {arx_order}, ERA order "
                          f"{model.order}): records too short or too noisy for this order")
     frequencies = np.linspace(0.0, 1.5 * max(records[0].frequencies), 61)  # the records' structure's
-    richer = identify_records(records, density, arx_order + 4, until)
+    richer = identify_records(records, density, arx_order + 4, until, tolerance)
     out = {"arx_order": arx_order, "order": model.order, "fit_error": model.fit_error, "dt": model.dt,
            "density": density, "reference_vstar": reference_vstar, "structure_integrator": integrator,
-           "vstar_by": by,
+           "vstar_by": by, "era_tolerance": tolerance,
            "order_change": _gaf_change(richer, model, frequencies),
            "records": [r.path for r in records], "until": until}
     vmax = vmax or 3.0 * reference_vstar
@@ -53,7 +54,7 @@ def analyse(records, density, reference_vstar, arx_order=8, vmax=None, points=60
         return found["vstar"] if found else None
 
     if linearity_records:
-        other = identify_records(linearity_records, density, arx_order, until)
+        other = identify_records(linearity_records, density, arx_order, until, tolerance)
         out["linearity_change"] = _gaf_change(other, model, frequencies)
         out["linearity_flutter_vstar"] = flutter_vstar(other)
     flutter = rom_flutter.flutter_point(model, structure, reference_vstar, vmax, by=by)

@@ -165,7 +165,10 @@ def simulation_error(model, records):
     return float(np.sqrt(np.mean(errors ** 2)) / (np.sqrt(np.mean(outputs ** 2)) or 1.0))
 
 
-def identify(records, dt, density, arx_order, era_order=None, markov_count=None, tolerance=1e-6):
+ERA_TOLERANCE = 1e-6  # relative Hankel singular value kept by default
+
+
+def identify(records, dt, density, arx_order, era_order=None, markov_count=None, tolerance=ERA_TOLERANCE):
     """The aerodynamic model of the records (each (u, y) at rest before its first sample).
 
     era_order: the realized order; by default the Hankel singular values above tolerance times the

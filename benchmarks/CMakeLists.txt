@@ -22,7 +22,7 @@ target_link_libraries(mapping-cost PRIVATE tether_internal tether_warnings)
 
 # FE plate speed targets: modal analysis of 10,000 nodes, one transient step of the AGARD wing (issue 5).
 add_executable(structure-performance structure_performance.cpp)
-target_link_libraries(structure-performance PRIVATE structure_solver tether_warnings)
+target_link_libraries(structure-performance PRIVATE agard_plate_model tether_warnings)
 target_compile_definitions(structure-performance PRIVATE TETHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Flow mesh deformation (src/deform): cost per deform() call of each method on the thesis

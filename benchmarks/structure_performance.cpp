@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "dynamics/TimeIntegrator.hpp"
-#include "plate/AgardWingModel.hpp"
+#include "AgardWingModel.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/ShellAssembly.hpp"
 

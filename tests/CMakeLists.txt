@@ -65,3 +65,7 @@ set_tests_properties(structure.calculix_modes_match_native_plate PROPERTIES TIME
 tether_add_test_executable(test-calculix unit
                            ${PROJECT_SOURCE_DIR}/participants/structure/tools/calculix/tests/CalculixModesTest.cpp)
 target_link_libraries(test-calculix PRIVATE calculix_modes)
+# The AGARD tutorial's plate model (tutorials/agard-445.6/plate-model) against Yates' frequencies.
+tether_add_test_executable(test-agard-plate unit
+                           ${PROJECT_SOURCE_DIR}/tutorials/agard-445.6/plate-model/tests/AgardWingModelTest.cpp)
+target_link_libraries(test-agard-plate PRIVATE agard_plate_model)

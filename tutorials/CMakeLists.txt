@@ -1,2 +1,3 @@
 add_subdirectory(solverdummies)
 
+add_subdirectory(agard-445.6/plate-model)

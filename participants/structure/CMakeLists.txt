@@ -28,15 +28,5 @@ foreach(program typical-section plate modal)
   endif()
 endforeach()
 
-file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
-foreach(tool_source ${tool_sources})
-  get_filename_component(tool ${tool_source} NAME_WE)
-  string(REPLACE "_" "-" tool ${tool})
-  add_executable(${tool} ${tool_source})
-  target_link_libraries(${tool} PRIVATE structure_solver tether_warnings)
-  target_compile_definitions(${tool} PRIVATE TETHER_AIRFOIL_DIR="${PROJECT_SOURCE_DIR}/participants/flow/data/airfoils")
-  install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endforeach()
-
 # The CalculiX mode-table pre-processor (tools/calculix: calculix-modes).
 add_subdirectory(tools/calculix)

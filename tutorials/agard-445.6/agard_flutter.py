@@ -65,7 +65,7 @@ def calculix_modes(args, workdir):
     os.makedirs(folder, exist_ok=True)
     build = os.path.abspath(args.build)
     plate = os.path.join(folder, "agard-plate-12x20-quads-spain-g12.bdf")
-    subprocess.run([os.path.join(build, "participants", "structure", "make-agard-plate"), "--quads",
+    subprocess.run([os.path.join(build, "tutorials", "agard-445.6", "plate-model", "make-agard-plate"), "--quads",
                     "--material", "spain", "--fit-parameters", "G12", plate], check=True)
     subprocess.run([os.path.join(build, "participants", "structure", "tools", "calculix", "calculix-modes"), "--plate", plate,
                     "--out", folder, "--modes", str(args.calculix_modes)], check=True)

@@ -29,7 +29,7 @@ def main():
     ccx = os.path.join(args.workdir, "calculix")
     plate = os.path.join(ccx, "plate-quads.bdf")
     os.makedirs(ccx)
-    subprocess.run([os.path.join(args.build, "participants", "structure", "make-agard-plate"), "--quads",
+    subprocess.run([os.path.join(args.build, "tutorials", "agard-445.6", "plate-model", "make-agard-plate"), "--quads",
                     "--material", "spain", plate], check=True, stdout=subprocess.DEVNULL, timeout=60)
     subprocess.run([os.path.join(args.build, "participants", "structure", "tools", "calculix", "calculix-modes"), "--plate", plate,
                     "--out", ccx, "--modes", "4"], check=True, stdout=subprocess.DEVNULL, timeout=120)

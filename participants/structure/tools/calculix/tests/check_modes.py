@@ -54,7 +54,7 @@ def main():
     os.makedirs(work)
     structure = os.path.join(build, "participants", "structure")
     plate = os.path.join(work, "plate.bdf")
-    subprocess.run([os.path.join(structure, "make-agard-plate"), "--chordwise", str(args.chordwise),
+    subprocess.run([os.path.join(build, "tutorials", "agard-445.6", "plate-model", "make-agard-plate"), "--chordwise", str(args.chordwise),
                     "--spanwise", str(args.spanwise), "--quads", "--material", "spain", plate],
                    check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(work, "native.in"), "w") as f:

@@ -8,8 +8,8 @@
 
 #include "bulkdata/BulkDataReader.hpp"
 #include "modal/YatesModeTable.hpp"
-#include "plate/AgardMaterialFit.hpp"
-#include "plate/AgardWingModel.hpp"
+#include "AgardMaterialFit.hpp"
+#include "AgardWingModel.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/PlateBulkData.hpp"
 #include "plate/ShellAssembly.hpp"

@@ -1,4 +1,4 @@
-#include "plate/AgardMaterialFit.hpp"
+#include "AgardMaterialFit.hpp"
 
 #include <algorithm>
 #include <cctype>

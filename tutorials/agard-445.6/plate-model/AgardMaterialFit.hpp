@@ -5,7 +5,7 @@
 #include <array>
 #include <string>
 
-#include "plate/AgardWingModel.hpp"
+#include "AgardWingModel.hpp"
 
 namespace tether::structure {
 

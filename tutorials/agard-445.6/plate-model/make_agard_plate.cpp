@@ -7,8 +7,8 @@
 #include <string>
 
 #include "bulkdata/BulkDataWriter.hpp"
-#include "plate/AgardMaterialFit.hpp"
-#include "plate/AgardWingModel.hpp"
+#include "AgardMaterialFit.hpp"
+#include "AgardWingModel.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/PlateBulkData.hpp"
 #include "plate/ShellAssembly.hpp"

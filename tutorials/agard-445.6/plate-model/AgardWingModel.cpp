@@ -1,4 +1,4 @@
-#include "plate/AgardWingModel.hpp"
+#include "AgardWingModel.hpp"
 
 #include <algorithm>
 #include <cmath>

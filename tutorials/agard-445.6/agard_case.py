@@ -36,7 +36,7 @@ from tether_flutter.runs import write_run_summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
-DATA = os.path.join(ROOT, "participants", "structure", "data", "agard-445.6")
+DATA = os.path.join(ROOT, "tutorials", "agard-445.6", "data")
 # Spain et al.'s mahogany (its density gives the flutter model's mass, from the experiment's mass
 # ratio) with the shear modulus updated to Yates' FE frequencies (make-agard-plate --material spain
 # --fit-parameters G12); agard-plate-12x20.bdf is the published Romanelli set.

@@ -266,7 +266,7 @@ def main():
     p.add_argument("--structure", choices=["plate", "modal", "calculix"], default="plate",
                    help="calculix: the plate written with quadrilaterals (make-agard-plate --quads, "
                         "Spain et al. with G12 fitted), its modes computed by CalculiX (calculix-modes)")
-    p.add_argument("--plate-file", default=os.path.join(ROOT, "participants", "structure", "data", "agard-445.6",
+    p.add_argument("--plate-file", default=os.path.join(ROOT, "tutorials", "agard-445.6", "data",
                                                         "agard-plate-12x20-spain-g12.bdf"))
     p.add_argument("--calculix-modes", type=int, default=6, help="--structure calculix: modes kept")
     p.add_argument("--jobs", type=int, default=2)

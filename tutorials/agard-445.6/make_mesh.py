@@ -4,7 +4,7 @@
     make_mesh.py [--size quick|fine] [--out DIR] [--gmsh gmsh]
 
 Geometry (../../participants/flow/data/airfoils/naca65a004.dat and the planform of NASA
-TM-100492 as collected in participants/structure/data/agard-445.6/README.md): NACA 65A004
+TM-100492 as collected in tutorials/agard-445.6/data/README.md): NACA 65A004
 streamwise sections, root chord 0.5587 m, tip chord 0.3682 m, semi-span 0.762 m, tip leading edge
 0.8094 m aft of the root's (quarter-chord sweep 45 deg). The 0.009 % trailing-edge thickness is
 closed to a sharp edge. The tip is rounded as in the thesis (Zheng 2005, ch. 5): the tip section

@@ -36,8 +36,7 @@ def main():
     args = p.parse_args()
     mesh = fresh_workdir_with_mesh(args.workdir, "coarse")
     options = types.SimpleNamespace(build=os.path.abspath(args.build),
-                                    plate_file=os.path.join(HERE, "..", "..", "participants", "structure", "data",
-                                                            "agard-445.6", "agard-plate-12x20-spain-g12.bdf"))
+                                    plate_file=os.path.join(HERE, "data", "agard-plate-12x20-spain-g12.bdf"))
     modes = wind_off_modes(options, args.workdir)
     folder = os.path.join(args.workdir, "forced")
     run_once(agard_rom.forced_case(options, 0.499, mesh, modes, REFERENCE_VSTAR) + ["--out", folder, "--timeout", "400"],

@@ -47,7 +47,7 @@ def main():
     p.add_argument("--reference", type=float, default=0.4375, help="V* (density) of the forced runs")
     p.add_argument("--duration", type=float, default=0.35, help="s of each free response")
     p.add_argument("--workdir", default=os.path.join(HERE, "runs", "rom-validation"))
-    p.add_argument("--plate-file", default=os.path.join(ROOT, "participants", "structure", "data", "agard-445.6",
+    p.add_argument("--plate-file", default=os.path.join(ROOT, "tutorials", "agard-445.6", "data",
                                                         "agard-plate-12x20-spain-g12.bdf"))
     p.add_argument("--build", default=os.path.join(ROOT, "build"))
     p.add_argument("--results", default=os.path.join(HERE, "results"))

@@ -30,7 +30,7 @@ namespace tether::structure {
 namespace {
 
 const std::string yatesFile =
-    std::string(TETHER_SOURCE_DIR) + "/participants/structure/data/agard-445.6/yates-modes.dat";
+    std::string(TETHER_SOURCE_DIR) + "/tutorials/agard-445.6/data/yates-modes.dat";
 
 std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "tether-modal-test";

@@ -2,7 +2,7 @@
 // The AGARD 445.6 weakened wing as a flat plate of varying thickness (thesis §5.2.2): a
 // structured grid of nodes equally spaced chordwise and spanwise over the planform, thickness
 // = local chord x 2 x the NACA 65A004 half-thickness, fibre axis along the mid-chord sweep line,
-// root clamped. Frame and data: participants/structure/data/agard-445.6/README.md (Yates frame:
+// root clamped. Frame and data: tutorials/agard-445.6/data/README.md (Yates frame:
 // x streamwise aft from the root leading edge, y spanwise, z up; SI units).
 #include <utility>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Reader for Yates' calculated mode shapes of the AGARD 445.6 weakened wing (NASA TM-100492 /
-// AGARD-R-765; participants/structure/data/agard-445.6/yates-modes.dat and its README.md).
+// AGARD-R-765; tutorials/agard-445.6/data/yates-modes.dat and its README.md).
 //
 // The file: '#' comment lines; each mode block starts with a line "# mode N" and holds one row
 // "x y z dx dy dz" per point (121 points on an 11 x 11 grid, six blocks). Everything in the file is

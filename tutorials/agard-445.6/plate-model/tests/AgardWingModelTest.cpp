@@ -1,6 +1,6 @@
 // The AGARD 445.6 plate model (make-agard-plate) against the FE frequencies distributed with
 // the Yates mode shapes (9.5992, 38.1650, 48.3482, 91.5448 Hz) and against the shapes (MAC), with
-// the published material sets unchanged (participants/structure/data/agard-445.6/README.md).
+// the published material sets unchanged (tutorials/agard-445.6/data/README.md).
 #include <cstdio>
 #include <tuple>
 
@@ -41,7 +41,7 @@ ModelResult analyse(const ShellModel& model) {
   const AssembledShell assembled = assembleShell(model);
   const ModalResult modes = computeModes(assembled.reducedSystem(), 4);
   const ModeSet yates = readYatesModeTable(
-      TETHER_SOURCE_DIR "/participants/structure/data/agard-445.6/yates-modes.dat");
+      TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/yates-modes.dat");
   const Eigen::SparseMatrix<double> at = planarInterpolation(model, yates.points);
   ModelResult result{modes.frequencies, Vector(4)};
   for (int m = 0; m < 4; ++m) {
@@ -84,7 +84,7 @@ TEST(AgardWingModel, PublishedMaterialSetsGiveTheYatesModes) {
 TEST(AgardWingModel, BulkDataFileGivesTheSameModel) {
   // The shipped file (written by make-agard-plate) read back through the NASTRAN reader.
   const ShellModel fromFile = shellModelFromBulkData(readBulkData(
-      TETHER_SOURCE_DIR "/participants/structure/data/agard-445.6/agard-plate-12x20.bdf"));
+      TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/agard-plate-12x20.bdf"));
   const ShellModel inMemory = agardWingModel(parameters(12, 20, AgardWingParameters{}.material));
   const Vector a = analyse(fromFile).frequencies, b = analyse(inMemory).frequencies;
   for (int m = 0; m < 4; ++m)
@@ -117,7 +117,7 @@ TEST(AgardWingModel, ShearModulusFitBringsAllFourFrequenciesWithinOneAndAHalfPer
   }
   // The shipped file is this model.
   const Vector shipped = analyse(shellModelFromBulkData(readBulkData(
-                                     TETHER_SOURCE_DIR "/participants/structure/data/agard-445.6/"
+                                     TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/"
                                                        "agard-plate-12x20-spain-g12.bdf")))
                              .frequencies;
   for (int m = 0; m < 4; ++m)

@@ -3,10 +3,12 @@
 // knows this interface; transports (in-process now, MPI ports / MPMD / sockets later) implement
 // it. Messages are whole buffers: one per data field per exchange, never per vertex.
 #include "m2n/CommunicationMap.hpp"
+#include "utils/RankSum.hpp"
 
 #include <tether/Error.hpp>
 
 #include <algorithm>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -54,6 +56,11 @@ public:
     throw Error("internal: the transport to '" + partner() +
                 "' has no point-to-point exchange (mesh '" + mesh + "')");
   }
+
+  /// Point-to-point: the sums over this participant's ranks (utils::MpiRankSum), their waits
+  /// watching this channel's partner; nullptr where the transport has no ranks of its own.
+  /// The channel must outlive it.
+  virtual std::unique_ptr<utils::RankSum> rankSum() { return nullptr; }
 
   /// Name of the partner participant, for messages.
   virtual const std::string& partner() const = 0;

@@ -5,7 +5,7 @@
 // (MpiChannel.cpp), which document the transports.
 #include "m2n/Channel.hpp"
 #include "m2n/Rendezvous.hpp"
-#include "utils/RankSum.hpp"
+#include "utils/MpiRankSum.hpp"
 
 #include <tether/Error.hpp>
 
@@ -30,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int doublesTag = 1, intsTag = 2, samplesTag = 3, abortTag = 4;
 constexpr char goodbye = 'G';
 
-class MpiChannel final : public Channel, public utils::RankSum {
+class MpiChannel final : public Channel {
 public:
   /// `inter` joins the two participants: their primaries only (gather-scatter) or all their
   /// ranks (point-to-point, `intra` = this participant's ranks; MPI_COMM_NULL on one rank or
@@ -103,10 +103,11 @@ public:
   void sendSample(const std::string& mesh, int components, std::span<const double> values) override;
   void receiveSample(const std::string& mesh, int components, std::span<double> values) override;
 
-  /// utils::RankSum: reduce to the primary, then broadcast, so every rank holds bit-identical
-  /// totals (an allreduce may round differently per rank, and ranks must decide alike).
-  void sum(std::span<double> values) override { reduce(values, MPI_SUM); }
-  void maximum(std::span<double> values) override { reduce(values, MPI_MAX); }
+  /// The participant's sums over its ranks, completed by this channel's watched waits.
+  std::unique_ptr<utils::RankSum> rankSum() override {
+    return std::make_unique<utils::MpiRankSum>(
+        intra_, [this](MPI_Request& request, const char* what) { waitOne(request, what); });
+  }
 
   /// Finalize: say goodbye, wait for the partner's (or its end), then release the connection.
   void close() override {
@@ -355,7 +356,6 @@ private:
     }
     check(MPI_Mrecv(data, count, type, &message, MPI_STATUS_IGNORE), "receive from");
   }
-  void reduce(std::span<double> values, MPI_Op op);
 
   /// Where the samples for a partner rank go: the all-ranks communicator, or that pair's own.
   std::pair<MPI_Comm, int> route(int partnerRank) const {

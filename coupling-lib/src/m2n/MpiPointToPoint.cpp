@@ -1,5 +1,5 @@
 // MpiChannel's point-to-point part: field samples rank to rank by communication map, the
-// per-rank-pair connections of m2n:mpi-multiple-ports, and the sums over a participant's ranks.
+// per-rank-pair connections of m2n:mpi-multiple-ports.
 #include "m2n/MpiLink.hpp"
 
 #include <condition_variable>
@@ -219,19 +219,6 @@ void MpiChannel::connectRankPairs() {
     MPI_Comm_set_errhandler(pair, MPI_ERRORS_RETURN);
     pairs_[peer] = pair;
   }
-}
-
-void MpiChannel::reduce(std::span<double> values, MPI_Op op) {
-  if (intra_ == MPI_COMM_NULL)
-    return;
-  std::vector<double> totals(values.size());
-  MPI_Request request;
-  MPI_Ireduce(values.data(), totals.data(), static_cast<int>(values.size()), MPI_DOUBLE, op, 0,
-              intra_, &request);
-  waitOne(request, "combine values over its ranks");
-  if (rank_ == 0)
-    std::copy(totals.begin(), totals.end(), values.begin());
-  broadcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE);
 }
 
 } // namespace tether::m2n::detail

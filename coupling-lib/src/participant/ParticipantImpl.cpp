@@ -274,6 +274,7 @@ void ParticipantImpl::finalize() {
     auto scope = profiler_.scope("finalize", true);
     if (channel_)
       channel_->close();
+    rankSum_.reset();
     channel_.reset();
     if (distribution_.distributed()) {
       MPI_Comm own = distribution_.comm();

@@ -196,6 +196,9 @@ private:
   std::map<std::string, MeshState, std::less<>> meshes_;
   std::vector<MappingState> mappings_;
   std::unique_ptr<m2n::Channel> channel_;
+  // Point-to-point on several ranks: sums over them (from the channel; declared after it, so it
+  // goes first).
+  std::unique_ptr<utils::RankSum> rankSum_;
   std::unique_ptr<coupling::CouplingScheme> scheme_;
   std::unique_ptr<exporting::Exporter> exporter_;
   std::vector<double> scratch_;                         // reused mapping output buffer

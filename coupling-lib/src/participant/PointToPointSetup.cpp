@@ -102,7 +102,8 @@ void ParticipantImpl::initializePointToPoint() {
   onEveryRank([&] { computeMappings(); });
   registerCouplingData();
   if (distribution_.distributed()) {
-    scheme_->setRankSum(dynamic_cast<utils::RankSum*>(channel_.get()));
+    rankSum_ = channel_->rankSum();
+    scheme_->setRankSum(rankSum_.get());
     exporter_->setPiece(distribution_.rank());
   }
   channel_->setControlShared(true);
@@ -123,7 +124,7 @@ void ParticipantImpl::checkSameStep(double dt) {
     // A reduction that watches the partner while it waits (a blocking gather would not: a
     // primary stuck in it never sees a dead partner that another rank waits for).
     double range[2] = {dt, -dt};
-    dynamic_cast<utils::RankSum&>(*channel_).maximum(range);
+    rankSum_->maximum(range);
     if (range[0] != dt || -range[1] != dt)
       throw Error("participant '" + name_ + "': its ranks advanced by different time steps (" +
                   std::to_string(-range[1]) + " to " + std::to_string(range[0]) +

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +16,9 @@
 namespace {
 
 std::string writeFile(const std::string& name, const std::string& content) {
-  const auto dir = std::filesystem::temp_directory_path() / "tether-gmsh-reader-test";
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("tether-gmsh-reader-test-" + std::to_string(::getpid())); // one per test process (ctest -j)
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << content;

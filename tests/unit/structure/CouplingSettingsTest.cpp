@@ -1,6 +1,8 @@
 // The coupling.* keys the three structure programs share (src/coupling-keys/CouplingSettings).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -19,7 +21,9 @@ std::map<std::string, std::string> keysWith(CouplingKeyOptions options) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "tether-coupling-settings-test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tether-coupling-settings-test-" +
+                    std::to_string(::getpid())); // one per test process (ctest -j)
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return (dir / name).string();
@@ -53,8 +57,12 @@ TEST(CouplingSettings, ConfigIsRelativeToTheInputFile) {
   const CouplingSettings s = read("coupling.config = precice-config.xml\n", {});
   ASSERT_TRUE(s.enabled());
   EXPECT_EQ(std::filesystem::path(s.configuration).filename(), "precice-config.xml");
-  EXPECT_EQ(std::filesystem::path(s.configuration).parent_path().filename(),
-            "tether-coupling-settings-test");
+  EXPECT_EQ(std::filesystem::path(s.configuration)
+                .parent_path()
+                .filename()
+                .string()
+                .rfind("tether-coupling-settings-test", 0),
+            0u);
 }
 
 TEST(CouplingSettings, RotationsOffOnlyWhereTheProgramAllowsIt) {

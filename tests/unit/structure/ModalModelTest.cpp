@@ -5,6 +5,8 @@
 // prescribed motion (forced.*) that identifies the aerodynamic forces.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +35,9 @@ const std::string yatesFile =
     std::string(TETHER_SOURCE_DIR) + "/tutorials/agard-445.6/data/yates-modes.dat";
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tether-modal-test";
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("tether-modal-test-" + std::to_string(::getpid())); // one per test process (ctest -j)
   std::filesystem::create_directories(dir);
   return dir / name;
 }

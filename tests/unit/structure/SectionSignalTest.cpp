@@ -3,6 +3,8 @@
 // section's matrices and the generalized loads (-L, M_ea) for tether-flutter rom.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +32,9 @@ const char* kCaseA = "section.semichord = 0.5\n"
                      "output.csv = out/section.csv\n"; // 9 lines
 
 std::string writeInput(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "tether-section-signal-test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tether-section-signal-test-" +
+                    std::to_string(::getpid())); // one per test process (ctest -j)
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;

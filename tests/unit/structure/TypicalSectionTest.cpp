@@ -3,6 +3,8 @@
 // loads, damping, the forced-pitch start and release (thesis §4.3), and input-file errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -332,7 +334,9 @@ TEST(SectionRun, CheckpointAcrossTheReleaseRepeatsBitIdentically) {
 // --- input file ---
 
 std::string writeInput(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "tether-section-test";
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("tether-section-test-" + std::to_string(::getpid())); // one per test process (ctest -j)
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "dynamics/TimeIntegrator.hpp"
 #include "AgardWingModel.hpp"
+#include "dynamics/TimeIntegrator.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/ShellAssembly.hpp"
 

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <string>
 
-#include "bulkdata/BulkDataWriter.hpp"
 #include "AgardMaterialFit.hpp"
 #include "AgardWingModel.hpp"
+#include "bulkdata/BulkDataWriter.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/PlateBulkData.hpp"
 #include "plate/ShellAssembly.hpp"

@@ -7,8 +7,8 @@
 // touches a Dirichlet node: PETSc CG preconditioned by hypre BoomerAMG, matrix and AMG
 // hierarchy set up once here, only the right-hand side changes per solve.
 // PETSc options prefix "deform_" (e.g. -deform_ksp_monitor, -deform_pc_hypre_boomeramg_...).
-#include "mesh/DualMesh.hpp"
 #include "comm/Halo.hpp"
+#include "mesh/DualMesh.hpp"
 
 #include <petscksp.h>
 

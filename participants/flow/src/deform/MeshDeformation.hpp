@@ -14,10 +14,10 @@
 // Fixed nodes never move and symmetry nodes keep their normal component at zero (except under
 // `rigid`); wall nodes land exactly on reference + given displacement. In 2D the out-of-plane
 // displacement of non-wall nodes is zero.
+#include "comm/Halo.hpp"
 #include "deform/DeformationNodes.hpp"
 #include "mesh/DualMesh.hpp"
 #include "mesh/VolumeMesh.hpp"
-#include "comm/Halo.hpp"
 
 #include <memory>
 #include <string>

@@ -4,8 +4,8 @@
 // carries the area vector of the dual face between nodes i and j, each node the volume of its
 // dual cell, each boundary node the outward area vector of its share of every boundary face.
 // Closure holds for every node: sum_j n_ij + sum_boundary n_i = 0 (tested).
-#include "mesh/VolumeMesh.hpp"
 #include "comm/Halo.hpp"
+#include "mesh/VolumeMesh.hpp"
 
 #include <array>
 #include <vector>

@@ -2,8 +2,8 @@
 // The wall of a volume mesh as a surface of its own — the flow solver's coupling mesh: the
 // nodes of the boundary faces on the given markers (numbered locally, in ascending mesh-node
 // order) and their connectivity, edges in 2D, triangles in 3D (quads split along 0-2).
-#include "mesh/VolumeMesh.hpp"
 #include "comm/Halo.hpp"
+#include "mesh/VolumeMesh.hpp"
 
 #include <array>
 #include <string>

@@ -3,8 +3,8 @@
 // MatPartitioning, or recursive coordinate bisection), rank 0 cuts the global mesh into one
 // local mesh per rank — the cells touching the rank's nodes, so one ghost layer — and sends each
 // rank its piece. Afterwards no rank holds the global mesh.
-#include "mesh/VolumeMesh.hpp"
 #include "comm/Halo.hpp"
+#include "mesh/VolumeMesh.hpp"
 
 #include <cstdint>
 #include <string>

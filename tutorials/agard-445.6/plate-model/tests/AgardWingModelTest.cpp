@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bulkdata/BulkDataReader.hpp"
-#include "modal/YatesModeTable.hpp"
 #include "AgardMaterialFit.hpp"
 #include "AgardWingModel.hpp"
+#include "bulkdata/BulkDataReader.hpp"
+#include "modal/YatesModeTable.hpp"
 #include "plate/ModalAnalysis.hpp"
 #include "plate/PlateBulkData.hpp"
 #include "plate/ShellAssembly.hpp"
@@ -40,8 +40,8 @@ struct ModelResult {
 ModelResult analyse(const ShellModel& model) {
   const AssembledShell assembled = assembleShell(model);
   const ModalResult modes = computeModes(assembled.reducedSystem(), 4);
-  const ModeSet yates = readYatesModeTable(
-      TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/yates-modes.dat");
+  const ModeSet yates =
+      readYatesModeTable(TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/yates-modes.dat");
   const Eigen::SparseMatrix<double> at = planarInterpolation(model, yates.points);
   ModelResult result{modes.frequencies, Vector(4)};
   for (int m = 0; m < 4; ++m) {
@@ -83,8 +83,8 @@ TEST(AgardWingModel, PublishedMaterialSetsGiveTheYatesModes) {
 
 TEST(AgardWingModel, BulkDataFileGivesTheSameModel) {
   // The shipped file (written by make-agard-plate) read back through the NASTRAN reader.
-  const ShellModel fromFile = shellModelFromBulkData(readBulkData(
-      TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/agard-plate-12x20.bdf"));
+  const ShellModel fromFile = shellModelFromBulkData(
+      readBulkData(TETHER_SOURCE_DIR "/tutorials/agard-445.6/data/agard-plate-12x20.bdf"));
   const ShellModel inMemory = agardWingModel(parameters(12, 20, AgardWingParameters{}.material));
   const Vector a = analyse(fromFile).frequencies, b = analyse(inMemory).frequencies;
   for (int m = 0; m < 4; ++m)

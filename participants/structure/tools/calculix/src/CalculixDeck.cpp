@@ -105,7 +105,8 @@ void writeCalculixDeck(const structure::ShellModel& model, const CalculixMesh& m
   if (!out)
     throw std::runtime_error(path + ": cannot write the CalculiX deck");
   char line[256];
-  out << "** Written by Tether's calculix-modes (participants/structure/tools/calculix): modal analysis of a shell\n"
+  out << "** Written by Tether's calculix-modes (participants/structure/tools/calculix): modal "
+         "analysis of a shell\n"
          "** model read from NASTRAN bulk data. SI units.\n*NODE, NSET=NALL\n";
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
     std::snprintf(line, sizeof line, "%zu, %.15g, %.15g, %.15g\n", n + 1, mesh.nodes[n].x(),

@@ -21,9 +21,10 @@ import os
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import experiment
-from tether_flutter.runs import run_once
+from tether_flutter.runs import finished, run_once
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FLUTTER = os.path.join(HERE, "..", "..", "tools", "flutter", "tether-flutter")
@@ -46,8 +47,6 @@ def forced_folder(args, mach, mesh, modes, vstar, workdir, extra=""):
 
 def run_forced(args, runs, mesh, modes, workdir, jobs, extra=""):
     """The forced runs of several (mach, vstar) at once, `jobs` at a time (each kept: rom_at finds it)."""
-    from concurrent.futures import ThreadPoolExecutor
-
     def one(run):
         case, folder = forced_folder(args, run[0], mesh, modes, run[1], workdir, extra)
         print(f"  ROM: forced motion of modes 1-4 at M {run[0]:g}, V* {run[1]:.4f} ({folder})", flush=True)
@@ -62,9 +61,8 @@ def rom_at(args, mach, mesh, modes, vstar, workdir, extra=""):
     scales with it, so any V* in the linear range serves): a summary like the search's."""
     case, run = forced_folder(args, mach, mesh, modes, vstar, os.path.dirname(workdir), extra)
     print(f"  ROM: forced motion of modes 1-4 at V* {vstar:.4f} ({run})", flush=True)
-    before = time.time()
+    kept = finished(case + ["--out", run], run)
     seconds = run_once(case + ["--out", run], run)
-    kept = time.time() - before < 0.5 * seconds  # found done, not run again
     analysing = time.time()
     density = experiment.conditions(mach, vstar)["density"]
     found = {}

@@ -75,12 +75,12 @@ def main():
     half = read_forced_motion(os.path.join(workdir, "forced-half", "structure-output", "forced-motion.csv"))
     model, result = rom_analysis.analyse([full], density, args.reference, agard_rom.ARX_ORDER,
                                          vmax=2 * args.reference, linearity_records=[half])
+    responses = {v: analyse_modal_history(os.path.join(workdir, f"free-V{v:.6f}", "structure-output", "history.csv"),
+                                          0.02, "time", "q*") for v in args.vstars}
     rows = []
     for integrator in ("newmark3", "exact"):
         branches = rom_flutter.sweep(model, full.structure(integrator), args.reference, args.vstars)
-        for v in args.vstars:
-            response = analyse_modal_history(os.path.join(workdir, f"free-V{v:.6f}", "structure-output", "history.csv"),
-                                             0.02, "time", "q*")
+        for v, response in responses.items():
             for mode in response["modes"]:
                 shape = [complex(a, b) for a, b in mode["shape"]]
                 at = lambda b: dict(b["points"])[v]

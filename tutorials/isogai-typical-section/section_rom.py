@@ -27,6 +27,7 @@ import os
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 from isogai_case import OMEGA_ALPHA, RELEASE, SECTION
 from tether_flutter import possio, theodorsen
@@ -48,7 +49,6 @@ def case(args, vstar, folder, extra):
 
 def forced_runs(args):
     """The forced-motion records at full and half amplitude (run two at a time)."""
-    from concurrent.futures import ThreadPoolExecutor
     runs = []
     for scale in (1.0, 0.5):
         alpha = ALPHA_AMPLITUDE * scale
@@ -88,7 +88,6 @@ def response(args, vstar):
 
 
 def confirm(args, vstar):
-    from concurrent.futures import ThreadPoolExecutor
     pair = [vstar * (1 - SPREAD), vstar * (1 + SPREAD)]
     print(f"time-domain confirmation: V* {pair[0]:.4f} and {pair[1]:.4f}", flush=True)
     with ThreadPoolExecutor(2) as pool:

@@ -15,16 +15,23 @@ class RunFailed(RuntimeError):
     pass
 
 
+def finished(command, folder):
+    """True if `folder` holds a finished run of `command` (run_once would not run it again)."""
+    log, done = os.path.join(folder, "runner.log"), os.path.join(folder, "done")
+    if not (os.path.exists(log) and os.path.exists(done)):
+        return False
+    with open(log) as f:
+        return f.readline() == "# " + " ".join(command) + "\n"
+
+
 def run_once(command, folder):
     """Runs `command` (a list) with its output in folder/runner.log unless that folder holds a
     finished run of the same command; returns the run's wall time in seconds."""
     line = "# " + " ".join(command) + "\n"
     log, done = os.path.join(folder, "runner.log"), os.path.join(folder, "done")
-    if os.path.exists(log) and os.path.exists(done):
-        with open(log) as f:
-            if f.readline() == line:
-                with open(done) as d:
-                    return float(d.read() or 0)
+    if finished(command, folder):
+        with open(done) as d:
+            return float(d.read() or 0)
     os.makedirs(folder, exist_ok=True)
     if os.path.exists(done):
         os.remove(done)

@@ -11,6 +11,10 @@ target_link_libraries(c-api-misuse PRIVATE Tether::tetherc)
 # Both sides of a small nonlinear coupled problem, run on 1 + 1 and N + M ranks by MpiTest.
 add_executable(distributed-participant distributed_participant.cpp)
 target_link_libraries(distributed-participant PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)
+# One participant of the linear network problem (a chain or a star of coupling schemes), run as
+# three processes by MultiSchemeTest.
+add_executable(linear-network-participant linear_network.cpp)
+target_link_libraries(linear-network-participant PRIVATE Tether::tether tether_warnings)
 # The flow-coupling tests' dummy structure as a separate process (m2n:mpi via tether run).
 add_executable(pitching-structure pitching_structure.cpp)
 target_link_libraries(pitching-structure PRIVATE Tether::tether tether_warnings)
@@ -24,6 +28,7 @@ target_compile_definitions(test-integration PRIVATE
   C_API_MISUSE="$<TARGET_FILE:c-api-misuse>"
   CRASHING_PARTICIPANT="$<TARGET_FILE:crashing-participant>"
   DISTRIBUTED_PARTICIPANT="$<TARGET_FILE:distributed-participant>"
+  LINEAR_NETWORK_PARTICIPANT="$<TARGET_FILE:linear-network-participant>"
   FLOW_SOLVER="$<TARGET_FILE:flow-solver>"
   PITCHING_STRUCTURE="$<TARGET_FILE:pitching-structure>"
   MPIRUN="${MPIEXEC_EXECUTABLE}")
@@ -37,7 +42,7 @@ if(TETHER_HAVE_FORTRAN)
   add_dependencies(test-integration solverdummy-fortran)
 endif()
 add_dependencies(test-integration tether-cli solverdummies-coupled solverdummy solverdummy-c c-api-misuse crashing-participant
-                 distributed-participant flow-solver pitching-structure)
+                 distributed-participant linear-network-participant flow-solver pitching-structure)
 
 # The Isogai tutorial's quick variant (coarse mesh, M 0.825): damped 20 % below the coarse mesh's
 # flutter point, divergent 20 % above (tutorials/isogai-typical-section/quick_check.py).

@@ -1,6 +1,7 @@
 #pragma once
 // Test harness: writes a configuration to a temporary file and runs two participants in two
-// threads of this process over Tether's in-process transport, rethrowing the first failure.
+// (or more) threads of this process over Tether's in-process transport, rethrowing the first
+// failure.
 #include <tether/InProcess.hpp>
 
 #include <exception>
@@ -9,6 +10,7 @@
 #include <functional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace tether::testing {
 
@@ -40,6 +42,28 @@ inline void runCoupled(const std::function<void()>& first, const std::function<v
     b.join();
   }
   for (auto& f : failure)
+    if (f)
+      std::rethrow_exception(f);
+}
+
+/// Runs every body in its own thread, as runCoupled does for two.
+inline void runCoupledAll(const std::vector<std::function<void()>>& bodies, double timeout = 20.0) {
+  std::vector<std::exception_ptr> failures(bodies.size());
+  {
+    InProcessCoupling session(timeout);
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      threads.emplace_back([&, i] {
+        try {
+          bodies[i]();
+        } catch (...) {
+          failures[i] = std::current_exception();
+        }
+      });
+    for (auto& t : threads)
+      t.join();
+  }
+  for (auto& f : failures)
     if (f)
       std::rethrow_exception(f);
 }

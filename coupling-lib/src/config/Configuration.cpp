@@ -32,13 +32,28 @@ const ParticipantConfig* Configuration::findParticipant(const std::string& name)
   return it != participants.end() ? &*it : nullptr;
 }
 
-const CouplingSchemeConfig*
-Configuration::findCouplingSchemeOf(const std::string& participant) const {
-  const auto it = std::find_if(couplingSchemes.begin(), couplingSchemes.end(),
-                               [&](const CouplingSchemeConfig& s) {
-                                 return s.first == participant || s.second == participant;
-                               });
-  return it != couplingSchemes.end() ? &*it : nullptr;
+bool CouplingSchemeConfig::involves(const std::string& p) const {
+  const auto all = members();
+  return std::find(all.begin(), all.end(), p) != all.end();
+}
+
+std::vector<std::pair<std::string, std::string>> CouplingSchemeConfig::pairs() const {
+  if (!isMulti())
+    return {{first, second}};
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& p : participants)
+    if (p != controller)
+      out.emplace_back(p, controller);
+  return out;
+}
+
+std::vector<const CouplingSchemeConfig*>
+Configuration::findCouplingSchemesOf(const std::string& participant) const {
+  std::vector<const CouplingSchemeConfig*> schemes;
+  for (const CouplingSchemeConfig& s : couplingSchemes)
+    if (s.involves(participant))
+      schemes.push_back(&s);
+  return schemes;
 }
 
 const M2NConfig* Configuration::findM2N(const std::string& a, const std::string& b) const {

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tether::config {
@@ -157,7 +158,7 @@ struct M2NConfig {
 };
 
 // ---- coupling ----
-enum class SchemeType { SerialExplicit, ParallelExplicit, SerialImplicit, ParallelImplicit };
+enum class SchemeType { SerialExplicit, ParallelExplicit, SerialImplicit, ParallelImplicit, Multi };
 
 struct ExchangeConfig {
   std::string data;
@@ -210,8 +211,11 @@ struct AccelerationConfig {
 
 struct CouplingSchemeConfig {
   SchemeType type = SchemeType::SerialExplicit;
-  std::string first;
-  std::string second;
+  std::string first;                             // two-participant schemes
+  std::string second;                            // two-participant schemes
+  std::vector<std::string> participants;         // coupling-scheme:multi, in order
+  std::string controller;                        // coupling-scheme:multi
+  std::vector<SourceLocation> participantWheres; // coupling-scheme:multi, per participant
   std::optional<double> maxTime;
   std::optional<int> maxTimeWindows;
   double timeWindowSize = -1.0;
@@ -224,8 +228,19 @@ struct CouplingSchemeConfig {
   SourceLocation participantsWhere; // the <participants> child; where == this if it is missing
 
   bool isImplicit() const {
-    return type == SchemeType::SerialImplicit || type == SchemeType::ParallelImplicit;
+    return type == SchemeType::SerialImplicit || type == SchemeType::ParallelImplicit ||
+           type == SchemeType::Multi;
   }
+  bool isMulti() const { return type == SchemeType::Multi; }
+  /// Every participant of the scheme.
+  std::vector<std::string> members() const {
+    return isMulti() ? participants : std::vector<std::string>{first, second};
+  }
+  bool involves(const std::string& p) const;
+  /// The pairs that exchange, as (first, second): the scheme's two participants, or in a multi
+  /// scheme each other participant with the controller (the controller plays the second,
+  /// measuring and accelerating).
+  std::vector<std::pair<std::string, std::string>> pairs() const;
   bool isSerial() const {
     return type == SchemeType::SerialExplicit || type == SchemeType::SerialImplicit;
   }
@@ -244,8 +259,9 @@ struct Configuration {
   const DataConfig* findData(const std::string& name) const;
   const MeshConfig* findMesh(const std::string& name) const;
   const ParticipantConfig* findParticipant(const std::string& name) const;
-  /// The one coupling scheme this participant takes part in, or nullptr.
-  const CouplingSchemeConfig* findCouplingSchemeOf(const std::string& participant) const;
+  /// The coupling schemes this participant takes part in, in configuration order.
+  std::vector<const CouplingSchemeConfig*>
+  findCouplingSchemesOf(const std::string& participant) const;
   /// The m2n connecting a and b (in either role), or nullptr.
   const M2NConfig* findM2N(const std::string& a, const std::string& b) const;
 };

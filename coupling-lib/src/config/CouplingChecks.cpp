@@ -27,6 +27,8 @@ std::string schemeElement(const CouplingSchemeConfig& s) {
     return "coupling-scheme:serial-implicit";
   case SchemeType::ParallelImplicit:
     return "coupling-scheme:parallel-implicit";
+  case SchemeType::Multi:
+    return "coupling-scheme:multi";
   }
   return "coupling-scheme";
 }
@@ -57,9 +59,45 @@ std::string measureElement(const ConvergenceMeasureConfig& m) {
   return "convergence-measure";
 }
 
+/// coupling-scheme:multi: defined, distinct participants, one of them the controller.
+bool checkMultiParticipants(CheckContext& c, const CouplingSchemeConfig& s) {
+  if (s.participants.size() < 2) {
+    c.diagnostics.report(s.where, schemeElement(s), "",
+                         "a multi coupling scheme needs at least two <participant name=\"...\"/>",
+                         "list every coupled participant, one of them with control=\"yes\"");
+    return false;
+  }
+  bool ok = true;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < s.participants.size(); ++i) {
+    const std::string& name = s.participants[i];
+    if (c.config.findParticipant(name) == nullptr) {
+      c.diagnostics.report(s.participantWheres[i], "participant", "name",
+                           "participant " + quoted(name) + " is not defined",
+                           suggestName(name, c.participantNames()));
+      ok = false;
+    } else if (!seen.insert(name).second) {
+      c.diagnostics.report(s.participantWheres[i], "participant", "name",
+                           "participant " + quoted(name) + " is listed twice", "list it once");
+      ok = false;
+    }
+  }
+  if (ok && s.controller.empty()) {
+    c.diagnostics.report(
+        s.where, schemeElement(s), "",
+        "no participant of the multi coupling scheme has control=\"yes\"",
+        "mark the one that measures convergence and accelerates, e.g. <participant "
+        "name=\"" +
+            s.participants.front() + "\" control=\"yes\"/>");
+    ok = false;
+  }
+  return ok;
+}
+
 /// Returns false if the scheme's participants are unusable for the remaining checks.
-bool checkParticipants(CheckContext& c, const CouplingSchemeConfig& s,
-                       std::map<std::string, int>& coupledIn) {
+bool checkParticipants(CheckContext& c, const CouplingSchemeConfig& s) {
+  if (s.isMulti())
+    return checkMultiParticipants(c, s);
   if (s.first.empty() && s.second.empty()) {
     c.diagnostics.report(s.where, schemeElement(s), "",
                          "missing <participants first=\"...\" second=\"...\"/>");
@@ -82,17 +120,6 @@ bool checkParticipants(CheckContext& c, const CouplingSchemeConfig& s,
                          "a coupling scheme couples two different participants");
     return false;
   }
-  for (const std::string& name : {s.first, s.second}) {
-    const auto [it, inserted] = coupledIn.emplace(name, s.where.line);
-    if (!inserted)
-      c.diagnostics.report(
-          s.participantsWhere, "participants", name == s.first ? "first" : "second",
-          "participant " + quoted(name) + " is already coupled by the coupling scheme on line " +
-              std::to_string(it->second) +
-              "; coupling a participant with several others (multi-coupling) is "
-              "not supported yet",
-          "Tether couples each participant with exactly one other");
-  }
   return true;
 }
 
@@ -112,13 +139,14 @@ void checkTimeAndIterations(CheckContext& c, const CouplingSchemeConfig& s) {
 }
 
 void checkDeadlock(CheckContext& c, const CouplingSchemeConfig& s) {
-  if (c.config.findM2N(s.first, s.second) == nullptr)
-    c.diagnostics.report(s.where, schemeElement(s), "",
-                         "participants " + quoted(s.first) + " and " + quoted(s.second) +
-                             " have no m2n connection: both participants would wait for each other "
-                             "forever in initialize()",
-                         "add <m2n:sockets acceptor=\"" + s.first + "\" connector=\"" + s.second +
-                             "\"/>");
+  for (const auto& [first, second] : s.pairs())
+    if (c.config.findM2N(first, second) == nullptr)
+      c.diagnostics.report(s.where, schemeElement(s), "",
+                           "participants " + quoted(first) + " and " + quoted(second) +
+                               " have no m2n connection: both participants would wait for each "
+                               "other forever in initialize()",
+                           "add <m2n:sockets acceptor=\"" + first + "\" connector=\"" + second +
+                               "\"/>");
 }
 
 void checkExchange(CheckContext& c, const CouplingSchemeConfig& s, const ExchangeConfig& e) {
@@ -133,16 +161,19 @@ void checkExchange(CheckContext& c, const CouplingSchemeConfig& s, const Exchang
                          suggestName(e.mesh, c.meshNames()));
     defined = false;
   }
+  std::string members;
+  for (const std::string& m : s.members())
+    members += (members.empty() ? "" : ", ") + quoted(m);
   for (const auto& [attribute, name] : {std::pair{"from", e.from}, {"to", e.to}}) {
     if (c.config.findParticipant(name) == nullptr) {
       c.diagnostics.report(e.where, "exchange", attribute,
                            "participant " + quoted(name) + " is not defined",
-                           suggestName(name, {s.first, s.second}));
+                           suggestName(name, s.members()));
       defined = false;
-    } else if (name != s.first && name != s.second) {
+    } else if (!s.involves(name)) {
       c.diagnostics.report(e.where, "exchange", attribute,
                            "participant " + quoted(name) + " is not part of this coupling scheme",
-                           "its participants are " + quoted(s.first) + " and " + quoted(s.second));
+                           "its participants are " + members);
       defined = false;
     }
   }
@@ -151,6 +182,14 @@ void checkExchange(CheckContext& c, const CouplingSchemeConfig& s, const Exchang
   if (e.from == e.to) {
     c.diagnostics.report(e.where, "exchange", "to", "from and to are both " + quoted(e.from),
                          "an exchange sends data to the other participant");
+    return;
+  }
+  if (s.isMulti() && e.from != s.controller && e.to != s.controller) {
+    c.diagnostics.report(e.where, "exchange", "from",
+                         "neither " + quoted(e.from) + " nor " + quoted(e.to) +
+                             " is the controller " + quoted(s.controller) +
+                             " of this multi coupling scheme",
+                         "in a multi scheme every exchange goes from or to the controller");
     return;
   }
   for (const auto& [attribute, name] : {std::pair{"from", e.from}, {"to", e.to}}) {
@@ -251,9 +290,8 @@ void checkAcceleration(CheckContext& c, const CouplingSchemeConfig& s) {
 } // namespace
 
 void checkCouplingSchemes(CheckContext& c) {
-  std::map<std::string, int> coupledIn;
   for (const CouplingSchemeConfig& s : c.config.couplingSchemes) {
-    if (!checkParticipants(c, s, coupledIn)) {
+    if (!checkParticipants(c, s)) {
       checkTimeAndIterations(c, s);
       continue;
     }
@@ -274,7 +312,7 @@ void checkCouplingSchemes(CheckContext& c) {
     checkAcceleration(c, s);
   }
   for (const ParticipantConfig& p : c.config.participants) {
-    if (coupledIn.count(p.name) == 0 && c.config.findCouplingSchemeOf(p.name) == nullptr)
+    if (c.config.findCouplingSchemesOf(p.name).empty())
       c.diagnostics.report(p.where, "participant", "name",
                            "participant " + quoted(p.name) + " is not part of any coupling scheme",
                            "its initialize() would have no partner; add it to a "

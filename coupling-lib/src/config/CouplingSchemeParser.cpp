@@ -12,6 +12,8 @@ SchemeType schemeType(const std::string& name) {
     return SchemeType::SerialImplicit;
   if (name == "coupling-scheme:parallel-implicit")
     return SchemeType::ParallelImplicit;
+  if (name == "coupling-scheme:multi")
+    return SchemeType::Multi;
   return SchemeType::SerialExplicit;
 }
 
@@ -113,6 +115,21 @@ CouplingSchemeConfig parseCouplingScheme(const xmlNode* node, NodeReader& r) {
       s.exchanges.push_back({r.text(child, "data"), r.text(child, "mesh"), r.text(child, "from"),
                              r.text(child, "to"), r.boolean(child, "initialize", false),
                              r.boolean(child, "substeps", true), r.where(child)});
+    } else if (name == "participant") { // coupling-scheme:multi
+      const std::string participant = r.text(child, "name");
+      s.participants.push_back(participant);
+      s.participantWheres.push_back(r.where(child));
+      if (r.boolean(child, "control", false)) {
+        if (!s.controller.empty())
+          r.diagnostics().report(r.where(child), "participant", "control",
+                                 "participants '" + s.controller + "' and '" + participant +
+                                     "' both have control=\"yes\"",
+                                 "a multi coupling scheme has exactly one controller");
+        else
+          s.controller = participant;
+      }
+      if (s.participants.size() == 1)
+        s.participantsWhere = r.where(child);
     } else if (name.ends_with("convergence-measure")) {
       s.measures.push_back(parseMeasure(child, name, r));
     } else if (name.rfind("acceleration:", 0) == 0) {

@@ -19,8 +19,12 @@ bool NodeReader::boolean(const xmlNode* node, const char* attribute, bool fallba
   const auto value = attributeOf(node, attribute);
   if (!value)
     return fallback;
-  // xs:boolean: "true", "false", "1", "0", surrounding whitespace collapsed.
-  return value->find("true") != std::string::npos || value->find('1') != std::string::npos;
+  // t:boolean (types.xsd), preCICE's reading: true/yes/on/1 or false/no/off/0, whitespace
+  // collapsed by the schema.
+  const std::string& v = *value;
+  const auto begin = v.find_first_not_of(" \t\r\n"), end = v.find_last_not_of(" \t\r\n");
+  const std::string word = begin == std::string::npos ? "" : v.substr(begin, end - begin + 1);
+  return word == "true" || word == "yes" || word == "on" || word == "1";
 }
 
 double NodeReader::number(const xmlNode* node, const char* attribute, double fallback) const {

@@ -325,6 +325,7 @@ void checkSemantics(const Configuration& config, Diagnostics& diagnostics) {
   CheckContext context{config, diagnostics};
   checkDefinitions(context);
   checkCouplingSchemes(context);
+  checkCompositions(context);
   checkDataFlow(context);
 }
 

@@ -32,6 +32,7 @@ struct CheckContext {
 
 void checkDefinitions(CheckContext& context);     // data, meshes, participants, m2n
 void checkCouplingSchemes(CheckContext& context); // schemes, exchanges, acceleration
+void checkCompositions(CheckContext& context);    // participants in several schemes
 void checkDataFlow(CheckContext& context);        // write -> map -> exchange -> map -> read
 
 } // namespace tether::config

@@ -55,9 +55,9 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
     out = {"<watch-integral> is not supported yet", "use a <watch-point>"};
     return true;
   }
-  if (name == "coupling-scheme:multi" || name == "coupling-scheme:compositional") {
-    out = {"<" + name + "> is not supported yet",
-           "Tether couples exactly two participants per coupling scheme"};
+  if (name == "coupling-scheme:compositional") {
+    out = {"<" + name + "> is not supported (it is preCICE v2's)",
+           "list the two-participant schemes one after another, as preCICE v3 does"};
     return true;
   }
   if (name == "acceleration:IQN-IMVJ" || name == "acceleration:aitken-underrelaxation") {

@@ -11,30 +11,99 @@ using config::SchemeType;
 CouplingScheme::CouplingScheme(const config::CouplingSchemeConfig& config,
                                std::string localParticipant, utils::Logger& logger,
                                utils::Profiler& profiler)
-    : config_(config), local_(std::move(localParticipant)), isFirst_(local_ == config.first),
+    : config_(config), local_(std::move(localParticipant)),
+      type_(config.type == SchemeType::Multi ? SchemeType::ParallelImplicit : config.type),
+      isFirst_(config.type == SchemeType::Multi ? local_ != config.controller
+                                                : local_ == config.first),
       logger_(logger), profiler_(profiler), windows_(config) {
-  if (local_ != config.first && local_ != config.second)
+  for (const auto& [first, second] : config.pairs())
+    if (first == local_ || second == local_)
+      peers_.emplace_back().name = first == local_ ? second : first;
+  if (peers_.empty())
     throw Error("internal: '" + local_ + "' is not part of its coupling scheme");
 }
 
-void CouplingScheme::addData(CouplingData data, bool sends) {
-  (sends ? sends_ : receives_).push_back(std::move(data));
+std::vector<std::string> CouplingScheme::peers() const {
+  std::vector<std::string> names;
+  for (const Peer& p : peers_)
+    names.push_back(p.name);
+  return names;
+}
+
+void CouplingScheme::addData(CouplingData data, bool sends, const std::string& peer) {
+  for (Peer& p : peers_)
+    if (p.name == peer) {
+      (sends ? p.sends : p.receives).push_back(std::move(data));
+      return;
+    }
+  throw Error("internal: '" + peer + "' is not a peer of '" + local_ + "' in its coupling scheme");
+}
+
+void CouplingScheme::setChannel(const std::string& peer, m2n::Channel& channel) {
+  for (Peer& p : peers_)
+    if (p.name == peer)
+      p.channel = &channel;
+}
+
+template <class F> void CouplingScheme::forEachData(F&& f) {
+  for (Peer& p : peers_)
+    for (auto* list : {&p.sends, &p.receives})
+      for (CouplingData& d : *list)
+        f(d);
 }
 
 bool CouplingScheme::sendsInitialData() const {
-  return std::any_of(sends_.begin(), sends_.end(), [](const auto& d) { return d.initialize; });
+  for (const Peer& p : peers_)
+    for (const CouplingData& d : p.sends)
+      if (d.initialize)
+        return true;
+  return false;
 }
 
 CouplingData* CouplingScheme::find(const std::string& data, const std::string& mesh) {
-  for (auto* list : {&sends_, &receives_})
-    for (auto& d : *list)
-      if (d.data == data && d.mesh == mesh)
-        return &d;
-  return nullptr;
+  CouplingData* found = nullptr;
+  forEachData([&](CouplingData& d) {
+    if (!found && d.data == data && d.mesh == mesh)
+      found = &d;
+  });
+  return found;
 }
 
-void CouplingScheme::initialize(m2n::Channel& channel) {
-  channel_ = &channel;
+void CouplingScheme::sendAll() {
+  for (Peer& p : peers_)
+    sendFields(p);
+}
+
+void CouplingScheme::receiveAll(bool lagged) {
+  for (Peer& p : peers_)
+    receiveFields(p, lagged);
+}
+
+void CouplingScheme::initialize() {
+  for (const Peer& p : peers_)
+    if (!p.channel)
+      throw Error("internal: no channel to '" + p.name + "' in the coupling scheme of '" + local_ +
+                  "'");
+  initializeMeasuresAndAcceleration();
+  const bool serial = config_.isSerial();
+  if (serial && isFirst_) {
+    receiveInitialFields(only());
+  } else if (serial) {
+    sendInitialFields(only());
+    receiveFields(only(), /*lagged=*/false); // the first participant's window 1
+  } else if (isFirst_) {
+    sendInitialFields(only());
+    receiveInitialFields(only());
+  } else {
+    for (Peer& p : peers_) { // the second, or a multi scheme's controller
+      receiveInitialFields(p);
+      sendInitialFields(p);
+    }
+  }
+  startIterations();
+}
+
+void CouplingScheme::initializeMeasuresAndAcceleration() {
   // Convergence and acceleration are the second participant's job (preCICE convention).
   if (isImplicit() && !isFirst_) {
     // Distributed data: weights count each vertex once over the ranks.
@@ -77,21 +146,6 @@ void CouplingScheme::initialize(m2n::Channel& channel) {
       accelerationPrevious_.resize(offset);
     }
   }
-
-  const bool serial = config_.isSerial();
-  if (serial && isFirst_) {
-    receiveInitialFields(receives_);
-  } else if (serial) {
-    sendInitialFields(sends_);
-    receiveFields(receives_, /*lagged=*/false); // the first participant's window 1
-  } else if (isFirst_) {
-    sendInitialFields(sends_);
-    receiveInitialFields(receives_);
-  } else {
-    receiveInitialFields(receives_);
-    sendInitialFields(sends_);
-  }
-  startIterations();
 }
 
 void CouplingScheme::startIterations() {
@@ -99,21 +153,18 @@ void CouplingScheme::startIterations() {
   writeCheckpoint_ = isImplicit() && windows_.ongoing();
   // Only measured or accelerated fields need the previous iterate; copying every field each
   // window would cost a pass over memory per field (about 3 ms for 1e6 vectors).
-  for (auto* list : {&sends_, &receives_})
-    for (auto& d : *list)
-      if (d.tracked) {
-        auto start = d.waveform->values(0);
-        d.previousIteration.assign(start.begin(), start.end());
-      }
+  forEachData([](CouplingData& d) {
+    if (d.tracked) {
+      auto start = d.waveform->values(0);
+      d.previousIteration.assign(start.begin(), start.end());
+    }
+  });
   for (auto& m : measures_)
     m.newWindow();
 }
 
 void CouplingScheme::moveToNextWindow() {
-  for (auto& d : sends_)
-    d.waveform->moveToNextWindow();
-  for (auto& d : receives_)
-    d.waveform->moveToNextWindow();
+  forEachData([](CouplingData& d) { d.waveform->moveToNextWindow(); });
   windows_.nextWindow();
   windowComplete_ = true;
   startIterations();
@@ -122,45 +173,50 @@ void CouplingScheme::moveToNextWindow() {
 void CouplingScheme::completeWindow() {
   windowComplete_ = false;
   const bool lagged = true;
-  switch (config_.type) {
+  switch (type_) {
   case SchemeType::SerialExplicit:
-    sendFields(sends_);
+    sendFields(only());
     if (isFirst_) {
-      receiveFields(receives_, lagged);
+      receiveFields(only(), lagged);
       moveToNextWindow();
     } else {
       moveToNextWindow();
       if (isCouplingOngoing())
-        receiveFields(receives_, !lagged);
+        receiveFields(only(), !lagged);
     }
     return;
   case SchemeType::ParallelExplicit:
     if (isFirst_) {
-      sendFields(sends_);
-      receiveFields(receives_, lagged);
+      sendFields(only());
+      receiveFields(only(), lagged);
     } else {
-      receiveFields(receives_, lagged);
-      sendFields(sends_);
+      receiveFields(only(), lagged);
+      sendFields(only());
     }
     moveToNextWindow();
     return;
   case SchemeType::SerialImplicit:
   case SchemeType::ParallelImplicit:
+  case SchemeType::Multi:
     break;
   }
 
   bool converged;
   maxIterationsReached_ = false;
   if (isFirst_) {
-    sendFields(sends_);
-    converged = receiveConvergence();
-    receiveFields(receives_, !lagged);
+    sendFields(only());
+    converged = receiveConvergence(only());
+    receiveFields(only(), !lagged);
   } else {
+    // Parallel: the first participants' iterates of this window (a multi scheme's controller:
+    // all of them), then one decision for all.
     if (!config_.isSerial())
-      receiveFields(receives_, !lagged); // the first participant's iterate of this window
+      receiveAll(!lagged);
     converged = measureAndAccelerate();
-    sendConvergence(converged);
-    sendFields(sends_);
+    for (Peer& p : peers_) {
+      sendConvergence(p, converged);
+      sendFields(p);
+    }
   }
   logger_.info("coupling", "time window " + std::to_string(windows_.window()) + " iteration " +
                                std::to_string(iteration_) +
@@ -172,16 +228,25 @@ void CouplingScheme::completeWindow() {
       acceleration_->iterationsConverged();
     moveToNextWindow();
     if (config_.isSerial() && !isFirst_ && isCouplingOngoing())
-      receiveFields(receives_, !lagged); // the first participant's next window
+      receiveFields(only(), !lagged); // the first participant's next window
     return;
   }
-  for (auto& d : sends_)
-    d.waveform->keepStartOnly();
+  for (Peer& p : peers_)
+    for (auto& d : p.sends)
+      d.waveform->keepStartOnly();
   ++iteration_;
   windows_.repeatWindow();
   readCheckpoint_ = true;
   if (config_.isSerial() && !isFirst_)
-    receiveFields(receives_, !lagged); // the first participant's next iterate
+    receiveFields(only(), !lagged); // the first participant's next iterate
+}
+
+void CouplingScheme::holdWindow() {
+  if (isImplicit())
+    throw Error("internal: an implicit coupling scheme cannot hold its window");
+  for (auto& d : only().sends)
+    d.waveform->keepStartOnly();
+  windows_.repeatWindow();
 }
 
 bool CouplingScheme::measureAndAccelerate() {
@@ -216,12 +281,12 @@ bool CouplingScheme::measureAndAccelerate() {
   }
   if (!converged && acceleration_)
     accelerate();
-  for (auto* list : {&sends_, &receives_})
-    for (auto& d : *list)
-      if (d.tracked) {
-        auto end = d.waveform->last();
-        d.previousIteration.assign(end.begin(), end.end());
-      }
+  forEachData([](CouplingData& d) {
+    if (d.tracked) {
+      auto end = d.waveform->last();
+      d.previousIteration.assign(end.begin(), end.end());
+    }
+  });
   return converged;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // The coupling scheme of one participant: a state machine over (time window, iteration) for
-// serial/parallel x explicit/implicit coupling (preCICE v3 semantics). It exchanges waveforms
-// over a Channel, measures convergence and runs the acceleration; it knows nothing of MPI,
-// meshes or mappings — the participant maps before writing into and after reading from the
-// CouplingData it registered.
+// serial/parallel x explicit/implicit coupling and multi-coupling (preCICE v3 semantics). It
+// exchanges waveforms with its peers over their Channels, measures convergence and runs the
+// acceleration; it knows nothing of MPI, meshes or mappings — the participant maps before writing
+// into and after reading from the CouplingData it registered.
+// Peers: the other participant of a two-participant scheme; in coupling-scheme:multi the
+// controller for every other participant (which then acts as the first participant of a
+// parallel-implicit scheme), and every other participant for the controller (which receives all
+// iterates, measures and accelerates over all of them, and answers each).
 #include "acceleration/Acceleration.hpp"
 #include "config/Configuration.hpp"
 #include "coupling/ConvergenceMeasure.hpp"
@@ -29,24 +33,30 @@ public:
   /// over them. Before initialize(); `ranks` must outlive the scheme.
   void setRankSum(utils::RankSum* ranks) { ranks_ = ranks; }
 
-  /// Registers a field this participant sends (`sends`) or receives. Before initialize().
-  void addData(CouplingData data, bool sends);
-  std::vector<CouplingData>& sentData() { return sends_; }
-  std::vector<CouplingData>& receivedData() { return receives_; }
+  /// The participants this one exchanges with in this scheme, in configuration order.
+  std::vector<std::string> peers() const;
+  /// Registers a field this participant sends to (`sends`) or receives from `peer`. Before
+  /// initialize().
+  void addData(CouplingData data, bool sends, const std::string& peer);
+  /// The channel to `peer`; every peer needs one before initialize(). It must outlive the scheme.
+  void setChannel(const std::string& peer, m2n::Channel& channel);
 
+  /// First participant of a two-participant scheme, or a non-controller of a multi scheme.
   bool isFirst() const { return isFirst_; }
-  const std::string& partner() const { return isFirst_ ? config_.second : config_.first; }
   /// True if some sent field has initialize="true": the solver must write it before initialize().
   bool sendsInitialData() const;
 
   /// Exchanges initial data and, for the second participant of a serial scheme, receives the
   /// first window's data. The start samples of sent fields must hold the initial values.
-  void initialize(m2n::Channel& channel);
+  void initialize();
   /// Accounts for a solver step of size dt (already checked against maxTimeStepSize()).
   void addStep(double dt) { windows_.addStep(dt); }
   bool windowEndReached() const { return windows_.windowEndReached(); }
   /// At a window end: exchanges, measures convergence, accelerates, and moves on or repeats.
   void completeWindow();
+  /// An explicit scheme whose participant repeats the window for another (implicit) scheme:
+  /// back to the window start, the samples written in it dropped, nothing exchanged.
+  void holdWindow();
 
   const TimeWindows& windows() const { return windows_; }
   bool isCouplingOngoing() const { return windows_.ongoing(); }
@@ -61,28 +71,38 @@ public:
   void clearStepFlags() { writeCheckpoint_ = readCheckpoint_ = windowComplete_ = false; }
 
 private:
-  void sendFields(std::vector<CouplingData>& fields);
-  void receiveFields(std::vector<CouplingData>& fields, bool lagged);
-  void sendInitialFields(std::vector<CouplingData>& fields);
-  void receiveInitialFields(std::vector<CouplingData>& fields);
-  void sendConvergence(bool converged);
-  bool receiveConvergence();
+  struct Peer {
+    std::string name;
+    m2n::Channel* channel = nullptr;
+    std::vector<CouplingData> sends, receives;
+  };
+  // FieldExchange.cpp: the wire format, per peer.
+  void sendFields(Peer& peer);
+  void receiveFields(Peer& peer, bool lagged);
+  void sendInitialFields(Peer& peer);
+  void receiveInitialFields(Peer& peer);
+  void sendConvergence(Peer& peer, bool converged);
+  bool receiveConvergence(Peer& peer);
+  void sendAll();
+  void receiveAll(bool lagged);
+  void initializeMeasuresAndAcceleration();
+  Peer& only() { return peers_.front(); } // two-participant schemes and non-controllers
   /// Second participant of an implicit scheme: measure, accelerate, decide.
   bool measureAndAccelerate();
   void accelerate();
   void moveToNextWindow();
   void startIterations();
   CouplingData* find(const std::string& data, const std::string& mesh);
+  template <class F> void forEachData(F&& f);
 
   config::CouplingSchemeConfig config_;
   std::string local_;
+  config::SchemeType type_; // a multi scheme runs as parallel-implicit
   bool isFirst_;
   utils::Logger& logger_;
   utils::Profiler& profiler_;
-  m2n::Channel* channel_ = nullptr;
   TimeWindows windows_;
-  std::vector<CouplingData> sends_;
-  std::vector<CouplingData> receives_;
+  std::vector<Peer> peers_;
   utils::RankSum* ranks_ = nullptr;
   std::vector<ConvergenceMeasure> measures_;
   std::vector<acceleration::InnerProducts> measureProducts_; // one per measure

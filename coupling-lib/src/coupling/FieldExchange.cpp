@@ -23,24 +23,25 @@ void sendSamples(m2n::Channel& channel, const CouplingData& field, int firstSamp
 }
 } // namespace
 
-void CouplingScheme::sendFields(std::vector<CouplingData>& fields) {
+void CouplingScheme::sendFields(Peer& peer) {
   auto scope = profiler_.scope("m2n.send");
-  for (auto& field : fields) {
+  for (auto& field : peer.sends) {
     const Waveform& w = *field.waveform;
     // Without substeps only the window end travels; the receiver interpolates from the start.
     const int first = w.sampleCount() == 1 ? 0 : (field.substeps ? 1 : w.sampleCount() - 1);
-    sendSamples(*channel_, field, first);
+    sendSamples(*peer.channel, field, first);
   }
 }
 
-void CouplingScheme::receiveFields(std::vector<CouplingData>& fields, bool lagged) {
+void CouplingScheme::receiveFields(Peer& peer, bool lagged) {
   auto scope = profiler_.scope("m2n.receive");
-  for (auto& field : fields) {
-    const std::vector<double> header = channel_->receiveDoubles();
+  m2n::Channel& channel = *peer.channel;
+  for (auto& field : peer.receives) {
+    const std::vector<double> header = channel.receiveDoubles();
     const int count = header.empty() ? -1 : static_cast<int>(header[0]);
     if (count < 1 || header.size() != 1 + static_cast<std::size_t>(count))
       throw Error("'" + local_ + "' received a malformed message for data '" + field.label() +
-                  "' from '" + partner() + "'; do both participants use the same configuration?");
+                  "' from '" + peer.name + "'; do both participants use the same configuration?");
     Waveform& w = *field.waveform;
     const double* times = header.data() + 1;
     w.keepStartOnly();
@@ -48,8 +49,8 @@ void CouplingScheme::receiveFields(std::vector<CouplingData>& fields, bool lagge
       // Data of the partner's previous window, used as a constant over this one.
       messageBuffer_.resize(w.valueCount());
       for (int i = 0; i + 1 < count; ++i)
-        channel_->receiveSample(field.mesh, field.components, std::span<double>(messageBuffer_));
-      channel_->receiveSample(field.mesh, field.components, w.values(0));
+        channel.receiveSample(field.mesh, field.components, std::span<double>(messageBuffer_));
+      channel.receiveSample(field.mesh, field.components, w.values(0));
       field.hasStartValue = true;
       continue;
     }
@@ -57,7 +58,7 @@ void CouplingScheme::receiveFields(std::vector<CouplingData>& fields, bool lagge
     for (int i = 0; i < count; ++i) {
       const std::span<double> slot =
           times[i] <= 0.0 ? (w.keepStartOnly(), w.values(0)) : w.appendSlot(times[i]);
-      channel_->receiveSample(field.mesh, field.components, slot);
+      channel.receiveSample(field.mesh, field.components, slot);
       if (!field.hasStartValue) {
         // No initial data: extrapolate the first sample back to the window start.
         if (slot.data() != w.values(0).data())
@@ -68,36 +69,36 @@ void CouplingScheme::receiveFields(std::vector<CouplingData>& fields, bool lagge
   }
 }
 
-void CouplingScheme::sendInitialFields(std::vector<CouplingData>& fields) {
-  for (auto& field : fields)
+void CouplingScheme::sendInitialFields(Peer& peer) {
+  for (auto& field : peer.sends)
     if (field.initialize) {
-      sendSamples(*channel_, field, 0);
+      sendSamples(*peer.channel, field, 0);
       field.hasStartValue = true;
     }
 }
 
-void CouplingScheme::receiveInitialFields(std::vector<CouplingData>& fields) {
-  for (auto& field : fields)
+void CouplingScheme::receiveInitialFields(Peer& peer) {
+  for (auto& field : peer.receives)
     if (field.initialize) {
-      const std::vector<double> header = channel_->receiveDoubles();
+      const std::vector<double> header = peer.channel->receiveDoubles();
       if (header.size() != 2 || header[0] != 1.0)
         throw Error("'" + local_ + "' received malformed initial data '" + field.label() +
-                    "' from '" + partner() + "'");
+                    "' from '" + peer.name + "'");
       field.waveform->keepStartOnly();
-      channel_->receiveSample(field.mesh, field.components, field.waveform->values(0));
+      peer.channel->receiveSample(field.mesh, field.components, field.waveform->values(0));
       field.hasStartValue = true;
     }
 }
 
-void CouplingScheme::sendConvergence(bool converged) {
+void CouplingScheme::sendConvergence(Peer& peer, bool converged) {
   const int message[3] = {converged ? 1 : 0, windows_.window(), iteration_};
-  channel_->send(std::span<const int>(message));
+  peer.channel->send(std::span<const int>(message));
 }
 
-bool CouplingScheme::receiveConvergence() {
-  const std::vector<int> message = channel_->receiveInts();
+bool CouplingScheme::receiveConvergence(Peer& peer) {
+  const std::vector<int> message = peer.channel->receiveInts();
   if (message.size() != 3 || message[1] != windows_.window() || message[2] != iteration_)
-    throw Error("'" + local_ + "' and '" + partner() +
+    throw Error("'" + local_ + "' and '" + peer.name +
                 "' are out of step (time window / iteration differ); do both use the same "
                 "configuration file?");
   return message[0] == 1;

@@ -11,7 +11,7 @@
 namespace tether::impl {
 
 const coupling::TimeWindows& ParticipantImpl::windows() const {
-  return replica_ ? replica_->windows : scheme_->windows();
+  return replica_ ? replica_->windows : schemes_.windows();
 }
 
 int ParticipantImpl::localVertexCount(const MeshState& state) const {
@@ -140,8 +140,8 @@ void ParticipantImpl::shareStatusAndReadData() {
     return;
   SchemeStatus status{windows()};
   if (distribution_.isPrimary())
-    status = {scheme_->windows(), scheme_->isTimeWindowComplete(),
-              scheme_->requiresWritingCheckpoint(), scheme_->requiresReadingCheckpoint()};
+    status = {schemes_.windows(), schemes_.isTimeWindowComplete(),
+              schemes_.requiresWritingCheckpoint(), schemes_.requiresReadingCheckpoint()};
   distribution_.broadcast(status);
   if (!distribution_.isPrimary())
     replica_ = status;

@@ -59,8 +59,16 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
     throw Error("participant '" + name_ + "' is not defined in " + config_.file + "; it defines " +
                 names);
   }
-  schemeConfig_ = config_.findCouplingSchemeOf(name_);
-  if (!schemeConfig_)
+  for (const config::CouplingSchemeConfig* s : config_.findCouplingSchemesOf(name_))
+    for (const auto& [first, second] : s->pairs()) {
+      if (first != name_ && second != name_)
+        continue;
+      SchemeLink& link = links_.emplace_back();
+      link.config = s;
+      link.first = first;
+      link.partner = first == name_ ? second : first;
+    }
+  if (links_.empty())
     throw Error("participant '" + name_ + "' takes part in no coupling scheme in " + config_.file);
   logger_.configure(config_.log);
   profiler_.configure(config_.profiling);
@@ -82,7 +90,7 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
     }
   exporter_ = std::make_unique<exporting::Exporter>(name_, *participantConfig_);
   if (!distribution_.isPrimary())
-    replica_ = SchemeStatus{coupling::TimeWindows(*schemeConfig_)};
+    replica_ = SchemeStatus{coupling::TimeWindows(*links_.front().config)};
   profiler_.stop();
   logger_.info("participant", "configured from " + config_.file + " (" +
                                   std::to_string(meshes_.size()) + " meshes)");
@@ -91,17 +99,17 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
 ParticipantImpl::~ParticipantImpl() {
   // A participant destroyed without finalize() (e.g. by an exception) still closes its channel,
   // so the partner fails with a clear message instead of waiting, and keeps its profile.
-  try {
-    if (channel_) {
-      channel_->close();
-    } else if (schemeConfig_ && m2n::inProcessCouplingActive()) {
-      // Failed before connecting: tell a partner that already waits, instead of letting it
-      // run into its timeout.
-      const std::string& partner =
-          name_ == schemeConfig_->first ? schemeConfig_->second : schemeConfig_->first;
-      m2n::connectInProcess(name_, partner)->close();
+  for (SchemeLink& link : links_) {
+    try {
+      if (link.channel) {
+        link.channel->close();
+      } else if (m2n::inProcessCouplingActive()) {
+        // Failed before connecting: tell a partner that already waits, instead of letting it
+        // run into its timeout.
+        m2n::connectInProcess(name_, link.partner)->close();
+      }
+    } catch (...) {
     }
-  } catch (...) {
   }
   try {
     while (profiler_.openSections() > 0)
@@ -122,18 +130,26 @@ void ParticipantImpl::requireState(State expected, const char* method) const {
 void ParticipantImpl::initialize() {
   requireState(State::Constructed, "initialize()");
   auto scope = profiler_.scope("initialize", true);
-  scheme_ = std::make_unique<coupling::CouplingScheme>(*schemeConfig_, name_, logger_, profiler_);
+  // One scheme per configuration; a multi scheme's controller has one link per other member.
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (i == 0 || links_[i - 1].config != links_[i].config)
+      schemeStates_.push_back(
+          std::make_unique<coupling::CouplingScheme>(*links_[i].config, name_, logger_, profiler_));
+    links_[i].scheme = schemeStates_.back().get();
+  }
   pointToPoint_ = usesPointToPoint();
   if (pointToPoint_)
     initializePointToPoint();
   else
     initializeGatherScatter();
   state_ = State::Initialized;
+  std::string partners;
+  for (const SchemeLink& link : links_)
+    partners += (partners.empty() ? "'" : ", '") + link.partner + "'";
   logger_.info("participant",
                std::string("initialized") + (pointToPoint_ ? " (point-to-point exchange)" : "") +
-                   ": coupling with '" + scheme_->partner() + "', " +
-                   std::to_string(scheme_->windows().totalWindows()) + " time windows of " +
-                   std::to_string(scheme_->windows().windowSize()));
+                   ": coupling with " + partners + ", " + std::to_string(windows().totalWindows()) +
+                   " time windows of " + std::to_string(windows().windowSize()));
 }
 
 void ParticipantImpl::initializeGatherScatter() {
@@ -142,33 +158,45 @@ void ParticipantImpl::initializeGatherScatter() {
   onPrimary([&] { exchangeMeshes(); });
   distributeReceivedMeshes();
   allocateFields();
-  if (scheme_->sendsInitialData())
+  if (sendsInitialData())
     gatherWrittenData(0.0);
   onPrimary([&] {
     computeMappings();
     registerCouplingData();
-    if (scheme_->sendsInitialData()) {
+    if (schemes_.sendsInitialData()) {
       if (!initialDataQueried_)
         logger_.warning("participant", "the configuration initializes data sent by '" + name_ +
                                            "', but requiresInitialData() was never called");
       pushWrittenData(std::nullopt);
     }
-    scheme_->initialize(*channel_);
+    schemes_.initialize();
     pullReadData();
   });
   shareStatusAndReadData();
 }
 
 void ParticipantImpl::connect() {
+  for (SchemeLink& link : links_) {
+    connect(link);
+    if (link.channel)
+      link.scheme->setChannel(link.partner, *link.channel);
+  }
+  // Gather-scatter: only the primary holds channels and runs the schemes.
+  if (links_.front().channel)
+    for (auto& scheme : schemeStates_)
+      schemes_.add(*scheme);
+}
+
+void ParticipantImpl::connect(SchemeLink& link) {
   auto scope = profiler_.scope("m2n.connect", true);
-  const std::string& partner = scheme_->partner();
+  const std::string& partner = link.partner;
   if (m2n::inProcessCouplingActive()) {
-    channel_ = m2n::connectInProcess(name_, partner);
+    link.channel = m2n::connectInProcess(name_, partner);
     return;
   }
   const config::M2NConfig* m2n = config_.findM2N(name_, partner);
   if (m2n->type == config::M2NType::Sockets) {
-    onPrimary([&] { connectPrimary(); });
+    onPrimary([&] { connectPrimary(link); });
     return;
   }
   // MPI transports: every rank takes part in the set-up (it is collective for m2n:mpi and MPMD).
@@ -182,8 +210,8 @@ void ParticipantImpl::connect() {
   logger_.info("m2n", "connecting to '" + partner + "' over " + transport +
                           (mpmd ? "" : " (exchange directory '" + m2n->exchangeDirectory + "')"));
   auto make = [&] {
-    channel_ = mpmd ? m2n::connectMpmd(name_, partner, own, pointToPoint_)
-                    : m2n::connectMpiPorts(*m2n, name_, own, connectTimeout(), pointToPoint_);
+    link.channel = mpmd ? m2n::connectMpmd(name_, partner, own, pointToPoint_)
+                        : m2n::connectMpiPorts(*m2n, name_, own, connectTimeout(), pointToPoint_);
   };
   // Collective set-ups share their failures themselves; a primary-only one through onPrimary.
   if (mpmd || m2n->type == config::M2NType::Mpi || pointToPoint_)
@@ -193,13 +221,13 @@ void ParticipantImpl::connect() {
   logger_.info("m2n", "connected to '" + partner + "'");
 }
 
-void ParticipantImpl::connectPrimary() {
-  const std::string& partner = scheme_->partner();
-  const config::M2NConfig* m2n = config_.findM2N(name_, partner);
-  logger_.info("m2n", "connecting to '" + partner + "' over m2n:sockets (exchange directory '" +
-                          m2n->exchangeDirectory + "')");
-  channel_ = m2n::connectSockets(*m2n, name_, connectTimeout());
-  logger_.info("m2n", "connected to '" + partner + "'");
+void ParticipantImpl::connectPrimary(SchemeLink& link) {
+  const config::M2NConfig* m2n = config_.findM2N(name_, link.partner);
+  logger_.info("m2n", "connecting to '" + link.partner +
+                          "' over m2n:sockets (exchange directory '" + m2n->exchangeDirectory +
+                          "')");
+  link.channel = m2n::connectSockets(*m2n, name_, connectTimeout());
+  logger_.info("m2n", "connected to '" + link.partner + "'");
 }
 
 void ParticipantImpl::advance(double dt) {
@@ -218,10 +246,10 @@ void ParticipantImpl::advance(double dt) {
   auto scope = profiler_.scope("advance", true);
   if (pointToPoint_) {
     checkSameStep(dt);
-    scheme_->clearStepFlags();
-    scheme_->addStep(dt);
-    pushWrittenData(scheme_->windows().normalized(scheme_->windows().elapsed()));
-    if (scheme_->windowEndReached())
+    schemes_.clearStepFlags();
+    schemes_.addStep(dt);
+    pushWrittenData(schemes_.windows().normalized(schemes_.windows().elapsed()));
+    if (schemes_.windowEndReached())
       completeWindowHere();
     return;
   }
@@ -235,21 +263,21 @@ void ParticipantImpl::advance(double dt) {
     }
     return;
   }
-  scheme_->clearStepFlags();
-  scheme_->addStep(dt);
-  const auto& windows = scheme_->windows();
+  schemes_.clearStepFlags();
+  schemes_.addStep(dt);
+  const auto& windows = schemes_.windows();
   pushWrittenData(windows.normalized(windows.elapsed()));
-  if (!scheme_->windowEndReached())
+  if (!schemes_.windowEndReached())
     return;
   onPrimary([&] { completeWindowHere(); });
   shareStatusAndReadData();
 }
 
 void ParticipantImpl::completeWindowHere() {
-  const auto& windows = scheme_->windows();
-  const int window = windows.window(), iteration = scheme_->iteration();
+  const auto& windows = schemes_.windows();
+  const int window = windows.window(), iteration = schemes_.iteration();
   const double windowEndTime = windows.windowStart() + windows.windowSize();
-  scheme_->completeWindow();
+  schemes_.completeWindow();
   pullReadData();
   if (exporter_->active()) {
     auto exportScope = profiler_.scope("export");
@@ -263,7 +291,7 @@ void ParticipantImpl::completeWindowHere() {
                f.isWritten ? std::span<const double>(f.written) : f.waveform.last()});
       views.push_back(std::move(view));
     }
-    exporter_->write(window, iteration, windowEndTime, scheme_->isTimeWindowComplete(), views);
+    exporter_->write(window, iteration, windowEndTime, schemes_.isTimeWindowComplete(), views);
   }
 }
 
@@ -272,10 +300,14 @@ void ParticipantImpl::finalize() {
     throw Error("finalize() called twice on participant '" + name_ + "'");
   {
     auto scope = profiler_.scope("finalize", true);
-    if (channel_)
-      channel_->close();
-    rankSum_.reset();
-    channel_.reset();
+    // In configuration order, as they were connected: a close that waits for the partner's
+    // goodbye meets it.
+    for (SchemeLink& link : links_) {
+      if (link.channel)
+        link.channel->close();
+      link.rankSum.reset();
+      link.channel.reset();
+    }
     if (distribution_.distributed()) {
       MPI_Comm own = distribution_.comm();
       MPI_Barrier(own); // no rank leaves before the primary said goodbye to the partner
@@ -298,7 +330,7 @@ bool ParticipantImpl::isCouplingOngoing() const {
 
 bool ParticipantImpl::isTimeWindowComplete() const {
   requireState(State::Initialized, "isTimeWindowComplete()");
-  return replica_ ? replica_->windowComplete : scheme_->isTimeWindowComplete();
+  return replica_ ? replica_->windowComplete : schemes_.isTimeWindowComplete();
 }
 
 double ParticipantImpl::getMaxTimeStepSize() const {
@@ -313,20 +345,21 @@ bool ParticipantImpl::requiresInitialData() {
 }
 
 bool ParticipantImpl::sendsInitialData() const {
-  for (const auto& e : schemeConfig_->exchanges)
-    if (e.from == name_ && e.initialize)
-      return true;
+  for (const SchemeLink& link : links_)
+    for (const auto& e : link.config->exchanges)
+      if (e.from == name_ && e.initialize)
+        return true;
   return false;
 }
 
 bool ParticipantImpl::requiresWritingCheckpoint() {
   requireState(State::Initialized, "requiresWritingCheckpoint()");
-  return replica_ ? replica_->writeCheckpoint : scheme_->requiresWritingCheckpoint();
+  return replica_ ? replica_->writeCheckpoint : schemes_.requiresWritingCheckpoint();
 }
 
 bool ParticipantImpl::requiresReadingCheckpoint() {
   requireState(State::Initialized, "requiresReadingCheckpoint()");
-  return replica_ ? replica_->readCheckpoint : scheme_->requiresReadingCheckpoint();
+  return replica_ ? replica_->readCheckpoint : schemes_.requiresReadingCheckpoint();
 }
 
 void ParticipantImpl::startProfilingSection(std::string_view name) {

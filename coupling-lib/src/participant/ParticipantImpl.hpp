@@ -3,6 +3,7 @@
 // -> mappings -> coupling scheme -> exports. It holds no numerics of its own.
 #include "config/Configuration.hpp"
 #include "coupling/CouplingScheme.hpp"
+#include "coupling/SchemeComposition.hpp"
 #include "export/Exporter.hpp"
 #include "m2n/Channel.hpp"
 #include "mapping/Mapping.hpp"
@@ -64,6 +65,19 @@ struct MappingState {
 struct MeshCopies {
   std::map<std::string, mesh::Mesh, std::less<>> meshes;
   std::map<std::string, std::vector<int>, std::less<>> counts;
+};
+
+/// One partner of this participant: the scheme that couples them, which of the two is that
+/// pair's first (it speaks first in set-up messages), the channel, and the sums over this
+/// participant's ranks that watch that channel.
+struct SchemeLink {
+  const config::CouplingSchemeConfig* config = nullptr;
+  std::string partner;
+  std::string first; // of the pair (a multi scheme: the participant that is not the controller)
+  std::unique_ptr<m2n::Channel> channel;
+  std::unique_ptr<utils::RankSum> rankSum; // from the channel; declared after it, so it goes first
+  coupling::CouplingScheme* scheme = nullptr; // owned by the participant's schemeStates_
+  bool isFirst() const { return first != partner; }
 };
 
 enum class State { Constructed, Initialized, Finalized };
@@ -151,23 +165,29 @@ private:
   void initializeGatherScatter();
   /// Runs f on every rank; the first failure reaches all ranks.
   template <class F> void onEveryRank(F&& f);
-  std::vector<std::pair<std::string, std::string>> exchangedMeshes() const;
+  /// (receiver, mesh) of one scheme's pair, in an order both participants derive.
+  std::vector<std::pair<std::string, std::string>> exchangedMeshes(const SchemeLink& link) const;
   std::vector<double> receivedMeshNeeds(const MeshState& state) const;
-  void partitionReceivedMesh(MeshState& state, const std::vector<int>& providerCounts);
-  void adoptCommunicationMap(MeshState& state, const std::vector<int>& message);
+  void partitionReceivedMesh(MeshState& state, const std::vector<int>& providerCounts,
+                             m2n::Channel& provider);
+  void adoptCommunicationMap(MeshState& state, const std::vector<int>& message,
+                             m2n::Channel& receiver);
   /// Written values on a received mesh: the copies on several ranks made equal (sum: the
   /// partial sums of a conservative mapping added up).
   void reconcile(MeshState& state, std::span<double> values, int components, bool sum);
   void shareStatusAndReadData();
 
   // initialize() steps
+  /// Connects to every partner, in configuration order (one global order: no circular wait).
   void connect();
-  void connectPrimary();
+  void connect(SchemeLink& link);
+  void connectPrimary(SchemeLink& link);
   /// Runs the scheme's window end, maps the received data and exports — on the primary, or on
   /// every rank in point-to-point mode.
   void completeWindowHere();
   /// `wholes` (point-to-point mode): the whole provided meshes to send, with rank counts.
   void exchangeMeshes(MeshCopies* wholes = nullptr);
+  void exchangeMeshes(SchemeLink& link, MeshCopies* wholes);
   void allocateFields();
   void computeMappings();
   void registerCouplingData();
@@ -190,16 +210,13 @@ private:
   bool pointToPoint_ = false; // every rank exchanges its own part (m2n:mpi, MPMD)
   config::Configuration config_;
   const config::ParticipantConfig* participantConfig_ = nullptr;
-  const config::CouplingSchemeConfig* schemeConfig_ = nullptr;
   utils::Logger logger_;
   mutable utils::Profiler profiler_;
   std::map<std::string, MeshState, std::less<>> meshes_;
   std::vector<MappingState> mappings_;
-  std::unique_ptr<m2n::Channel> channel_;
-  // Point-to-point on several ranks: sums over them (from the channel; declared after it, so it
-  // goes first).
-  std::unique_ptr<utils::RankSum> rankSum_;
-  std::unique_ptr<coupling::CouplingScheme> scheme_;
+  std::vector<SchemeLink> links_; // one per partner, in configuration order
+  std::vector<std::unique_ptr<coupling::CouplingScheme>> schemeStates_; // one per scheme
+  coupling::SchemeComposition schemes_;                                 // the schemes acting as one
   std::unique_ptr<exporting::Exporter> exporter_;
   std::vector<double> scratch_;                         // reused mapping output buffer
   std::vector<double> momentScratch_, rotationScratch_; // node-to-element companions

@@ -39,39 +39,40 @@ void receiveMesh(m2n::Channel& channel, mesh::Mesh& m) {
 
 void ParticipantImpl::exchangeMeshes(MeshCopies* wholes) {
   auto scope = profiler_.scope("m2n.meshes");
-  const std::string& partner = scheme_->partner();
+  for (SchemeLink& link : links_)
+    exchangeMeshes(link, wholes);
+}
+
+void ParticipantImpl::exchangeMeshes(SchemeLink& link, MeshCopies* wholes) {
+  const std::string& partner = link.partner;
+  m2n::Channel& channel = *link.channel;
   const config::ParticipantConfig* partnerConfig = config_.findParticipant(partner);
   auto sendAll = [&] {
     for (const auto& r : partnerConfig->receiveMeshes) {
       if (r.from != name_)
         continue;
       if (!wholes) {
-        sendMesh(*channel_, meshes_.at(r.mesh).mesh);
+        sendMesh(channel, meshes_.at(r.mesh).mesh);
         continue;
       }
       // Point-to-point: the whole mesh, then how many of its vertices each rank holds.
-      sendMesh(*channel_, wholes->meshes.at(r.mesh));
-      channel_->send(std::span<const int>(wholes->counts.at(r.mesh)));
+      sendMesh(channel, wholes->meshes.at(r.mesh));
+      channel.send(std::span<const int>(wholes->counts.at(r.mesh)));
     }
   };
   auto receiveAll = [&] {
     for (auto& [meshName, state] : meshes_) {
-      if (!state.received)
+      if (!state.received || state.received->from != partner)
         continue;
-      if (state.received->from != partner)
-        throw Error("participant '" + name_ + "' receives mesh '" + meshName + "' from '" +
-                    state.received->from + "', but couples only with '" + partner + "' (" +
-                    state.received->where.file + ":" + std::to_string(state.received->where.line) +
-                    ")");
-      receiveMesh(*channel_, state.mesh);
+      receiveMesh(channel, state.mesh);
       if (wholes)
-        wholes->counts[meshName] = channel_->receiveInts();
+        wholes->counts[meshName] = channel.receiveInts();
       logger_.info("participant", "received mesh '" + meshName + "' from '" + partner + "': " +
                                       std::to_string(state.mesh.vertexCount()) + " vertices");
     }
   };
   // The first participant speaks first: a fixed order that cannot deadlock on any transport.
-  if (scheme_->isFirst()) {
+  if (link.isFirst()) {
     sendAll();
     receiveAll();
   } else {
@@ -169,23 +170,25 @@ void ParticipantImpl::mapSample(const MappingState& m, std::span<const double> i
 }
 
 void ParticipantImpl::registerCouplingData() {
-  for (const auto& e : schemeConfig_->exchanges) {
-    if (e.from != name_ && e.to != name_)
-      continue;
-    Field& f = meshes_.at(e.mesh).fields.at(e.data);
-    coupling::CouplingData d;
-    d.data = e.data;
-    d.mesh = e.mesh;
-    d.components = f.components;
-    d.substeps = e.substeps;
-    d.initialize = e.initialize;
-    d.waveform = &f.waveform;
-    const MeshState& mesh = meshes_.at(e.mesh);
-    for (double w : mesh.ownerWeights) // a vertex kept by several ranks counts once
-      d.weights.insert(d.weights.end(), f.components, w);
-    f.isSent = e.from == name_;
-    scheme_->addData(std::move(d), e.from == name_);
-  }
+  for (SchemeLink& link : links_)
+    for (const auto& e : link.config->exchanges) {
+      // This pair's exchanges only (a multi scheme's controller has one link per member).
+      if (!(e.from == name_ && e.to == link.partner) && !(e.to == name_ && e.from == link.partner))
+        continue;
+      Field& f = meshes_.at(e.mesh).fields.at(e.data);
+      coupling::CouplingData d;
+      d.data = e.data;
+      d.mesh = e.mesh;
+      d.components = f.components;
+      d.substeps = e.substeps;
+      d.initialize = e.initialize;
+      d.waveform = &f.waveform;
+      const MeshState& mesh = meshes_.at(e.mesh);
+      for (double w : mesh.ownerWeights) // a vertex kept by several ranks counts once
+        d.weights.insert(d.weights.end(), f.components, w);
+      f.isSent = e.from == name_;
+      link.scheme->addData(std::move(d), e.from == name_, link.partner);
+    }
 }
 
 void ParticipantImpl::pushWrittenData(std::optional<double> s) {
@@ -215,7 +218,10 @@ void ParticipantImpl::pushWrittenData(std::optional<double> s) {
         const std::string& companion = m.mapping->companionData();
         if (dataName == companion)
           continue; // rotations travel with the displacements
-        Field& target = m.to->fields.at(dataName);
+        const auto found = m.to->fields.find(dataName);
+        if (found == m.to->fields.end())
+          continue; // another partner's data: the mapped mesh does not carry it
+        Field& target = found->second;
         scratch_.resize(target.waveform.valueCount());
         const bool consistent = m.config->constraint == config::MappingConstraint::Consistent;
         Field* moments = !companion.empty() && !consistent ? &m.to->fields.at(companion) : nullptr;

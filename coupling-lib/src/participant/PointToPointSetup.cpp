@@ -10,6 +10,7 @@
 
 #include <tether/Error.hpp>
 
+#include <algorithm>
 #include <numeric>
 
 namespace tether::impl {
@@ -17,9 +18,20 @@ namespace tether::impl {
 bool ParticipantImpl::usesPointToPoint() const {
   if (m2n::inProcessCouplingActive())
     return false;
-  const config::M2NConfig* m2n = config_.findM2N(name_, scheme_->partner());
   // m2n:mpi, m2n:mpi-multiple-ports, or MPMD (which connect() detects).
-  return m2n && !m2n->enforceGatherScatter && m2n->type != config::M2NType::Sockets;
+  auto pointToPoint = [&](const SchemeLink& link) {
+    const config::M2NConfig* m2n = config_.findM2N(name_, link.partner);
+    return m2n && !m2n->enforceGatherScatter && m2n->type != config::M2NType::Sockets;
+  };
+  const bool all = std::all_of(links_.begin(), links_.end(), pointToPoint);
+  const bool none = std::none_of(links_.begin(), links_.end(), pointToPoint);
+  // On one rank the two modes move the same data; on several, one mode serves all partners.
+  if (!all && !none && distribution_.distributed())
+    throw NotSupportedError("participant '" + name_ +
+                            "' on several ranks exchanges point-to-point with some partners and "
+                            "gather-scatter with others (m2n:sockets or enforce-gather-scatter); "
+                            "give all its m2n the same kind");
+  return all;
 }
 
 template <class F> void ParticipantImpl::onEveryRank(F&& f) {
@@ -45,12 +57,13 @@ template <class F> void ParticipantImpl::onEveryRank(F&& f) {
   distribution_.shareOutcome(first);
 }
 
-std::vector<std::pair<std::string, std::string>> ParticipantImpl::exchangedMeshes() const {
+std::vector<std::pair<std::string, std::string>>
+ParticipantImpl::exchangedMeshes(const SchemeLink& link) const {
   // (receiver, mesh) in one order both participants derive from the shared configuration.
   std::vector<std::pair<std::string, std::string>> order;
-  for (const std::string& p : {schemeConfig_->first, schemeConfig_->second}) {
-    const std::string& other =
-        p == schemeConfig_->first ? schemeConfig_->second : schemeConfig_->first;
+  const std::string second = link.first == name_ ? link.partner : name_;
+  for (const std::string& p : {link.first, second}) {
+    const std::string& other = p == link.first ? second : link.first;
     for (const auto& r : config_.findParticipant(p)->receiveMeshes)
       if (r.from == other)
         order.emplace_back(p, r.mesh);
@@ -84,36 +97,42 @@ void ParticipantImpl::initializePointToPoint() {
     state.rankVertices.clear();
   }
   onPrimary([&] { exchangeMeshes(&wholes); });
-  for (const auto& [receiver, meshName] : exchangedMeshes()) {
-    MeshState& state = meshes_.at(meshName);
-    if (receiver == name_) {
-      partitionReceivedMesh(state, wholes.counts[meshName]);
-      continue;
+  for (SchemeLink& link : links_) {
+    m2n::Channel& channel = *link.channel;
+    for (const auto& [receiver, meshName] : exchangedMeshes(link)) {
+      MeshState& state = meshes_.at(meshName);
+      if (receiver == name_) {
+        partitionReceivedMesh(state, wholes.counts[meshName], channel);
+        continue;
+      }
+      std::vector<std::vector<int>> copies;
+      onPrimary([&] {
+        const std::vector<int> message = channel.receiveInts();
+        copies.assign(distribution_.size(), message);
+      });
+      adoptCommunicationMap(state, distribution_.scatter(copies), channel);
     }
-    std::vector<std::vector<int>> copies;
-    onPrimary([&] {
-      const std::vector<int> message = channel_->receiveInts();
-      copies.assign(distribution_.size(), message);
-    });
-    adoptCommunicationMap(state, distribution_.scatter(copies));
+    channel.connectRankPairs(); // m2n:mpi-multiple-ports: one connection per rank pair
   }
-  channel_->connectRankPairs(); // m2n:mpi-multiple-ports: one connection per rank pair
   allocateFields();
   onEveryRank([&] { computeMappings(); });
   registerCouplingData();
-  if (distribution_.distributed()) {
-    rankSum_ = channel_->rankSum();
-    scheme_->setRankSum(rankSum_.get());
-    exporter_->setPiece(distribution_.rank());
+  for (SchemeLink& link : links_) {
+    if (distribution_.distributed()) {
+      link.rankSum = link.channel->rankSum();
+      link.scheme->setRankSum(link.rankSum.get());
+    }
+    link.channel->setControlShared(true);
   }
-  channel_->setControlShared(true);
-  if (scheme_->sendsInitialData()) {
+  if (distribution_.distributed())
+    exporter_->setPiece(distribution_.rank());
+  if (schemes_.sendsInitialData()) {
     if (!initialDataQueried_ && distribution_.isPrimary())
       logger_.warning("participant", "the configuration initializes data sent by '" + name_ +
                                          "', but requiresInitialData() was never called");
     pushWrittenData(std::nullopt);
   }
-  scheme_->initialize(*channel_);
+  schemes_.initialize();
   pullReadData();
 }
 
@@ -124,7 +143,7 @@ void ParticipantImpl::checkSameStep(double dt) {
     // A reduction that watches the partner while it waits (a blocking gather would not: a
     // primary stuck in it never sees a dead partner that another rank waits for).
     double range[2] = {dt, -dt};
-    rankSum_->maximum(range);
+    links_.front().rankSum->maximum(range);
     if (range[0] != dt || -range[1] != dt)
       throw Error("participant '" + name_ + "': its ranks advanced by different time steps (" +
                   std::to_string(-range[1]) + " to " + std::to_string(range[0]) +

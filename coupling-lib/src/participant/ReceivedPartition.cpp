@@ -59,7 +59,8 @@ std::vector<double> ParticipantImpl::receivedMeshNeeds(const MeshState& state) c
 }
 
 void ParticipantImpl::partitionReceivedMesh(MeshState& state,
-                                            const std::vector<int>& providerCounts) {
+                                            const std::vector<int>& providerCounts,
+                                            m2n::Channel& provider) {
   const auto requests = distribution_.gather(std::span<const double>(receivedMeshNeeds(state)));
   const int ranks = distribution_.size();
   std::vector<std::vector<int>> intParts;
@@ -80,7 +81,7 @@ void ParticipantImpl::partitionReceivedMesh(MeshState& state,
       }
       coordinateParts.push_back(std::move(coordinates));
     }
-    channel_->send(std::span<const int>(partition::encodeProviderMaps(parts.provider)));
+    provider.send(std::span<const int>(partition::encodeProviderMaps(parts.provider)));
     logger_.info("participant", "mesh '" + state.config->name + "' partitioned over " +
                                     std::to_string(ranks) + " ranks for point-to-point exchange");
   }
@@ -98,10 +99,11 @@ void ParticipantImpl::partitionReceivedMesh(MeshState& state,
   if (distribution_.distributed())
     state.overlap = std::make_unique<OverlapExchange>(distribution_.comm(), std::move(mine.toOwner),
                                                       std::move(mine.fromHolders));
-  channel_->setCommunicationMap(state.config->name, std::move(map));
+  provider.setCommunicationMap(state.config->name, std::move(map));
 }
 
-void ParticipantImpl::adoptCommunicationMap(MeshState& state, const std::vector<int>& message) {
+void ParticipantImpl::adoptCommunicationMap(MeshState& state, const std::vector<int>& message,
+                                            m2n::Channel& receiver) {
   partition::RankMaps mine =
       partition::decodeProviderMaps(message, distribution_.size(), distribution_.rank());
   m2n::CommunicationMap map;
@@ -113,7 +115,7 @@ void ParticipantImpl::adoptCommunicationMap(MeshState& state, const std::vector<
         if (v < 0 || v >= state.mesh.vertexCount())
           throw Error("internal: communication map of mesh '" + state.config->name +
                       "' names vertex " + std::to_string(v));
-  channel_->setCommunicationMap(state.config->name, std::move(map));
+  receiver.setCommunicationMap(state.config->name, std::move(map));
 }
 
 } // namespace tether::impl

@@ -76,12 +76,23 @@ int worldRankOfLeader(const std::string& announced, const std::string& wanted) {
   constexpr std::size_t width = 256;
   if (announced.size() >= width || wanted.size() >= width)
     throw Error("participant names longer than 255 characters are not supported with MPI");
+  // One table per process, gathered at the first call: a participant connects to each of its
+  // partners in turn, and the others' processes make fewer calls, so a gather per call would
+  // not match up over MPI_COMM_WORLD.
+  static std::vector<char> all;
+  static std::string announcedFirst;
   int worldSize = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &worldSize);
-  std::vector<char> mine(width, '\0'), all(width * worldSize);
-  std::memcpy(mine.data(), announced.data(), announced.size());
-  MPI_Allgather(mine.data(), static_cast<int>(width), MPI_CHAR, all.data(), static_cast<int>(width),
-                MPI_CHAR, MPI_COMM_WORLD);
+  if (all.empty()) {
+    std::vector<char> mine(width, '\0');
+    std::memcpy(mine.data(), announced.data(), announced.size());
+    all.resize(width * worldSize);
+    MPI_Allgather(mine.data(), static_cast<int>(width), MPI_CHAR, all.data(),
+                  static_cast<int>(width), MPI_CHAR, MPI_COMM_WORLD);
+    announcedFirst = announced;
+  } else if (announced != announcedFirst) {
+    throw Error("internal: a process announced two participant names in one MPMD job");
+  }
   for (int r = 0; r < worldSize; ++r)
     if (!wanted.empty() && wanted == std::string(all.data() + static_cast<std::size_t>(r) * width))
       return r;

@@ -24,7 +24,8 @@ bool isMpmd();
 /// This application's ranks: MPI_COMM_WORLD, or its part of it in an MPMD launch.
 MPI_Comm applicationComm();
 /// World rank of the process that announced `wanted`, or -1 if none did. Collective over
-/// MPI_COMM_WORLD: each participant's primary rank announces its name, other ranks "".
+/// MPI_COMM_WORLD at its first call (then cached): each participant's primary rank announces its
+/// name, other ranks "".
 int worldRankOfLeader(const std::string& announced, const std::string& wanted);
 
 /// True if this OpenMPI process was started with an ompi-server (mpirun --ompi-server ...),

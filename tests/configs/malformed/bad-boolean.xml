@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 5 expect: "'yes' is not a valid boolean" -->
+<!-- expect-line: 5 expect: "value 'ja' is not one of" -->
 <precice-configuration>
   <log>
-    <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="yes" />
+    <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="ja" />
   </log>
   <data:vector name="Data-One" />
   <data:vector name="Data-Two" />

@@ -165,7 +165,8 @@ TEST(Configuration, ReadsEveryFieldOfAFullFeaturedFile) {
   EXPECT_TRUE(a.enforceInitialRelaxation);
   EXPECT_EQ(a.maxUsedIterations, 30);
   EXPECT_EQ(a.timeWindowsReused, 5);
-  EXPECT_EQ(c.findCouplingSchemeOf("Solid"), &s);
+  ASSERT_EQ(c.findCouplingSchemesOf("Solid").size(), 1u);
+  EXPECT_EQ(c.findCouplingSchemesOf("Solid").front(), &s);
 }
 
 TEST(Configuration, AppliesTheSchemaDefaults) {
@@ -251,3 +252,13 @@ TEST(Configuration, MissingFileIsAConfigError) {
 }
 
 } // namespace
+
+TEST(Configuration, FindsEveryCouplingSchemeOfAParticipant) {
+  const Configuration c = parseConfiguration(validConfig("chain-of-schemes.xml"));
+  const auto middle = c.findCouplingSchemesOf("Middle");
+  ASSERT_EQ(middle.size(), 2u);
+  EXPECT_EQ(middle[0]->second, "Middle");
+  EXPECT_EQ(middle[1]->first, "Middle");
+  EXPECT_EQ(c.findCouplingSchemesOf("Left").size(), 1u);
+  EXPECT_TRUE(c.findCouplingSchemesOf("Nobody").empty());
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 44 expect: "multi-coupling) is not supported yet" -->
+<!-- expect-line: 32 expect: "is not allowed inside <coupling-scheme:multi> (did you mean 'participant'?)" -->
 <precice-configuration>
   <log>
     <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="true" />
@@ -27,10 +27,8 @@
     <write-data name="Data-Two" mesh="SolverTwo-Mesh" />
     <read-data name="Data-One" mesh="SolverTwo-Mesh" />
   </participant>
-  <participant name="SolverThree" />
-  <m2n:sockets acceptor="SolverOne" connector="SolverThree" />
   <m2n:sockets acceptor="SolverOne" connector="SolverTwo" exchange-directory=".." />
-  <coupling-scheme:serial-implicit>
+  <coupling-scheme:multi>
     <participants first="SolverOne" second="SolverTwo" />
     <max-time-windows value="2" />
     <time-window-size value="1.0" />
@@ -39,10 +37,5 @@
     <exchange data="Data-One" mesh="SolverOne-Mesh" from="SolverOne" to="SolverTwo" />
     <exchange data="Data-Two" mesh="SolverOne-Mesh" from="SolverTwo" to="SolverOne" />
     <relative-convergence-measure data="Data-One" mesh="SolverOne-Mesh" limit="1e-4" />
-  </coupling-scheme:serial-implicit>
-  <coupling-scheme:serial-explicit>
-    <participants first="SolverOne" second="SolverThree" />
-    <max-time value="1" />
-    <time-window-size value="0.1" />
-  </coupling-scheme:serial-explicit>
+  </coupling-scheme:multi>
 </precice-configuration>

@@ -23,19 +23,24 @@ public:
   /// `in` has from.vertexCount()*components values, `out` to.vertexCount()*components.
   virtual void map(std::span<const double> in, std::span<double> out, int components) const = 0;
 
-  // Mappings that carry rotations (node-to-element). companionData() names the data they use
-  // besides the mapped field: the rotations of the input mesh (consistent) or the moments they
-  // produce on the output mesh (conservative); empty for every other mapping.
+  // Mappings that carry a companion field besides the mapped one (node-to-element's rotations
+  // and moments). companionData() names it: the rotations of the input mesh (consistent) or the
+  // moments the mapping produces on the output mesh (conservative); empty for other mappings.
   virtual const std::string& companionData() const {
     static const std::string none;
     return none;
   }
-  /// Consistent: displacements from the input mesh's displacements and rotations.
-  virtual void mapWithRotations(std::span<const double> displacements,
-                                std::span<const double> rotations, std::span<double> out) const;
-  /// Conservative: forces and moments on the output mesh from the input mesh's forces.
-  virtual void mapWithMoments(std::span<const double> forces, std::span<double> outForces,
-                              std::span<double> outMoments) const;
+  /// The companion's values for one sample: `in` (consistent) or `out` (conservative).
+  struct Companion {
+    std::span<const double> in;
+    std::span<double> out;
+  };
+  /// Maps one sample together with its companion; mappings without one ignore it.
+  virtual void map(std::span<const double> in, std::span<double> out, int components,
+                   const Companion& companion) const {
+    (void)companion;
+    map(in, out, components);
+  }
 
 private:
   config::MappingConstraint constraint_;

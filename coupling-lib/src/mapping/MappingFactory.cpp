@@ -12,14 +12,6 @@
 
 namespace tether::mapping {
 
-void Mapping::mapWithRotations(std::span<const double>, std::span<const double>,
-                               std::span<double>) const {
-  throw Error("internal: this mapping does not use rotations");
-}
-void Mapping::mapWithMoments(std::span<const double>, std::span<double>, std::span<double>) const {
-  throw Error("internal: this mapping does not produce moments");
-}
-
 std::unique_ptr<Mapping> createMapping(const config::MappingConfig& config) {
   if (config.method == "nearest-neighbor") {
     if (config.constraint != config::MappingConstraint::Consistent &&

@@ -44,6 +44,14 @@ void NodeToElementMapping::map(std::span<const double>, std::span<double>, int) 
                        "together with moments, never a field alone");
 }
 
+void NodeToElementMapping::map(std::span<const double> in, std::span<double> out, int,
+                               const Companion& companion) const {
+  if (constraint() == config::MappingConstraint::Consistent)
+    mapWithRotations(in, companion.in, out);
+  else
+    mapWithMoments(in, out, companion.out);
+}
+
 void NodeToElementMapping::mapWithRotations(std::span<const double> u,
                                             std::span<const double> theta,
                                             std::span<double> out) const {

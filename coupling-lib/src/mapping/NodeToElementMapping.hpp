@@ -25,10 +25,15 @@ public:
   void computeMapping(const mesh::Mesh& from, const mesh::Mesh& to) override;
   void map(std::span<const double> in, std::span<double> out, int components) const override;
   const std::string& companionData() const override { return companion_; }
+  /// Consistent: through the input mesh's rotations; conservative: producing the moments.
+  void map(std::span<const double> in, std::span<double> out, int components,
+           const Companion& companion) const override;
+  /// Consistent: displacements from the input mesh's displacements and rotations.
   void mapWithRotations(std::span<const double> displacements, std::span<const double> rotations,
-                        std::span<double> out) const override;
+                        std::span<double> out) const;
+  /// Conservative: forces and moments on the output mesh from the input mesh's forces.
   void mapWithMoments(std::span<const double> forces, std::span<double> outForces,
-                      std::span<double> outMoments) const override;
+                      std::span<double> outMoments) const;
 
   /// Rotation or moment components per vertex: 3 in 3D, 1 in 2D.
   int rotationComponents() const { return dimensions_ == 3 ? 3 : 1; }

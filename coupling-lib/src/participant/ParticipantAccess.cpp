@@ -37,8 +37,8 @@ MeshState& ParticipantImpl::providedMesh(std::string_view mesh, const char* meth
   return state;
 }
 
-const Field& ParticipantImpl::field(const MeshState& mesh, std::string_view data,
-                                    const char* method) const {
+const DataContext& ParticipantImpl::field(const MeshState& mesh, std::string_view data,
+                                          const char* method) const {
   const auto it = mesh.fields.find(data);
   if (it != mesh.fields.end())
     return it->second;
@@ -49,8 +49,8 @@ const Field& ParticipantImpl::field(const MeshState& mesh, std::string_view data
               quoted(data) + "; it uses " + (known.empty() ? "none" : known));
 }
 
-Field& ParticipantImpl::field(MeshState& mesh, std::string_view data, const char* method) {
-  return const_cast<Field&>(std::as_const(*this).field(mesh, data, method));
+DataContext& ParticipantImpl::field(MeshState& mesh, std::string_view data, const char* method) {
+  return const_cast<DataContext&>(std::as_const(*this).field(mesh, data, method));
 }
 
 void ParticipantImpl::checkIds(const MeshState& mesh, std::span<const int> ids,
@@ -198,7 +198,7 @@ void ParticipantImpl::writeData(std::string_view mesh, std::string_view data,
   if (state_ == State::Finalized)
     requireState(State::Initialized, method);
   MeshState& state = meshState(mesh, method);
-  Field& f = field(state, data, method);
+  DataContext& f = field(state, data, method);
   if (!f.isWritten)
     throw Error("writeData(): participant '" + name_ + "' does not write data " + quoted(data) +
                 " on mesh " + quoted(mesh) + "; add <write-data name=\"" + std::string(data) +
@@ -229,7 +229,7 @@ void ParticipantImpl::readData(std::string_view mesh, std::string_view data,
   const char* method = "readData()";
   requireState(State::Initialized, method);
   const MeshState& state = meshState(mesh, method);
-  const Field& f = field(state, data, method);
+  const DataContext& f = field(state, data, method);
   if (!f.isRead)
     throw Error("readData(): participant '" + name_ + "' does not read data " + quoted(data) +
                 " on mesh " + quoted(mesh) + "; add <read-data name=\"" + std::string(data) +

@@ -84,7 +84,7 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
     meshes_.at(r.mesh).fields[r.data].isRead = true;
   for (auto& [meshName, state] : meshes_)
     for (const std::string& d : state.config->useData) {
-      Field& f = state.fields[d];
+      DataContext& f = state.fields[d];
       f.config = config_.findData(d);
       f.components = f.config->isVector ? state.config->dimensions : 1;
     }

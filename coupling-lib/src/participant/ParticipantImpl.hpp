@@ -8,6 +8,7 @@
 #include "m2n/Channel.hpp"
 #include "mapping/Mapping.hpp"
 #include "mesh/Mesh.hpp"
+#include "participant/DataContext.hpp"
 #include "participant/Distribution.hpp"
 #include "participant/OverlapExchange.hpp"
 #include "utils/Logger.hpp"
@@ -24,17 +25,6 @@
 
 namespace tether::impl {
 
-/// Values of one data field on one mesh, as far as this participant uses them.
-struct Field {
-  const config::DataConfig* config = nullptr;
-  int components = 1;
-  std::vector<double> written; // what writeData() stored (write-data fields)
-  coupling::Waveform waveform; // exchanged, mapped or read samples of the current window
-  bool isWritten = false;
-  bool isRead = false;
-  bool isSent = false; // exchanged from this participant on this mesh
-};
-
 struct MeshState {
   explicit MeshState(const config::MeshConfig& c) : config(&c), mesh(c.name, c.dimensions) {}
   const config::MeshConfig* config;
@@ -49,7 +39,7 @@ struct MeshState {
   // another rank's (empty: all owned), and how the copies of the shared ones are reconciled.
   std::vector<double> ownerWeights;
   std::unique_ptr<OverlapExchange> overlap;
-  std::map<std::string, Field, std::less<>> fields;
+  std::map<std::string, DataContext, std::less<>> fields;
 };
 
 struct MappingState {
@@ -136,8 +126,8 @@ private:
   MeshState& meshState(std::string_view mesh, const char* method);
   const MeshState& meshState(std::string_view mesh, const char* method) const;
   MeshState& providedMesh(std::string_view mesh, const char* method);
-  Field& field(MeshState& mesh, std::string_view data, const char* method);
-  const Field& field(const MeshState& mesh, std::string_view data, const char* method) const;
+  DataContext& field(MeshState& mesh, std::string_view data, const char* method);
+  const DataContext& field(const MeshState& mesh, std::string_view data, const char* method) const;
   void requireState(State expected, const char* method) const;
   bool sendsInitialData() const;
   void checkIds(const MeshState& mesh, std::span<const int> ids, const char* method) const;
@@ -197,9 +187,9 @@ private:
   /// Maps received waveforms onto the meshes the solver reads from.
   void pullReadData();
   void checkCompanion(const MappingState& m) const;
-  void mapSample(const MappingState& m, std::span<const double> in,
-                 std::span<const double> rotations, std::span<double> out,
-                 std::span<double> moments, int components) const;
+  /// Gives every field the mappings that feed it or that it feeds (after computeMappings) and
+  /// its mesh's overlap.
+  void linkDataContexts();
 
   std::string name_;
   int rank_;
@@ -218,8 +208,6 @@ private:
   std::vector<std::unique_ptr<coupling::CouplingScheme>> schemeStates_; // one per scheme
   coupling::SchemeComposition schemes_;                                 // the schemes acting as one
   std::unique_ptr<exporting::Exporter> exporter_;
-  std::vector<double> scratch_;                         // reused mapping output buffer
-  std::vector<double> momentScratch_, rotationScratch_; // node-to-element companions
   State state_ = State::Constructed;
   bool initialDataQueried_ = false;
 };

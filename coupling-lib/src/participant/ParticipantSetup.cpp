@@ -121,6 +121,7 @@ void ParticipantImpl::computeMappings() {
     checkCompanion(m);
     mappings_.push_back(std::move(m));
   }
+  linkDataContexts();
 }
 
 void ParticipantImpl::checkCompanion(const MappingState& m) const {
@@ -153,29 +154,13 @@ void ParticipantImpl::checkCompanion(const MappingState& m) const {
   }
 }
 
-// Maps one sample: through the rotations (consistent node-to-element), producing moments
-// (conservative node-to-element), or plainly.
-void ParticipantImpl::mapSample(const MappingState& m, std::span<const double> in,
-                                std::span<const double> rotations, std::span<double> out,
-                                std::span<double> moments, int components) const {
-  if (!m.active) { // this rank holds no vertex of one side: nothing to map
-    std::fill(out.begin(), out.end(), 0.0);
-    std::fill(moments.begin(), moments.end(), 0.0);
-  } else if (m.mapping->companionData().empty())
-    m.mapping->map(in, out, components);
-  else if (m.config->constraint == config::MappingConstraint::Consistent)
-    m.mapping->mapWithRotations(in, rotations, out);
-  else
-    m.mapping->mapWithMoments(in, out, moments);
-}
-
 void ParticipantImpl::registerCouplingData() {
   for (SchemeLink& link : links_)
     for (const auto& e : link.config->exchanges) {
       // This pair's exchanges only (a multi scheme's controller has one link per member).
       if (!(e.from == name_ && e.to == link.partner) && !(e.to == name_ && e.from == link.partner))
         continue;
-      Field& f = meshes_.at(e.mesh).fields.at(e.data);
+      DataContext& f = meshes_.at(e.mesh).fields.at(e.data);
       coupling::CouplingData d;
       d.data = e.data;
       d.mesh = e.mesh;
@@ -191,99 +176,53 @@ void ParticipantImpl::registerCouplingData() {
     }
 }
 
-void ParticipantImpl::pushWrittenData(std::optional<double> s) {
-  auto scope = profiler_.scope("mapping.write");
-  auto store = [&](coupling::Waveform& w, std::span<const double> values) {
-    if (s)
-      w.append(*s, values);
-    else
-      w.setConstant(values);
-  };
+void ParticipantImpl::linkDataContexts() {
   for (auto& [meshName, state] : meshes_)
     for (auto& [dataName, f] : state.fields) {
-      if (!f.isWritten)
-        continue;
-      // Written data exchanged on its own mesh goes straight into the waveform ...
-      if (f.isSent && state.overlap) {
-        scratch_ = f.written; // on a received mesh: the owner's value on every copy
-        reconcile(state, scratch_, f.components, false);
-        store(f.waveform, scratch_);
-      } else if (f.isSent) {
-        store(f.waveform, f.written);
-      }
-      // ... and through each write mapping onto the partner's mesh.
-      for (auto& m : mappings_) {
-        if (m.from != &state || m.config->direction != config::MappingDirection::Write)
-          continue;
-        const std::string& companion = m.mapping->companionData();
-        if (dataName == companion)
-          continue; // rotations travel with the displacements
-        const auto found = m.to->fields.find(dataName);
-        if (found == m.to->fields.end())
-          continue; // another partner's data: the mapped mesh does not carry it
-        Field& target = found->second;
-        scratch_.resize(target.waveform.valueCount());
-        const bool consistent = m.config->constraint == config::MappingConstraint::Consistent;
-        Field* moments = !companion.empty() && !consistent ? &m.to->fields.at(companion) : nullptr;
-        momentScratch_.resize(moments ? moments->waveform.valueCount() : 0);
-        const std::span<const double> rotations =
-            !companion.empty() && consistent
-                ? std::span<const double>(state.fields.at(companion).written)
-                : std::span<const double>();
-        mapSample(m, f.written, rotations, scratch_, momentScratch_, f.components);
-        reconcile(*m.to, scratch_, f.components, !consistent);
-        store(target.waveform, scratch_);
-        if (moments) {
-          reconcile(*m.to, momentScratch_, moments->components, true);
-          store(moments->waveform, momentScratch_);
-        }
-      }
+      f.overlap = state.overlap.get();
+      f.writeMappings.clear();
+      f.readMappings.clear();
     }
+  for (const MappingState& m : mappings_) {
+    const std::string& companion = m.mapping->companionData();
+    const bool consistent = m.config->constraint == config::MappingConstraint::Consistent;
+    const bool write = m.config->direction == config::MappingDirection::Write;
+    for (auto& [dataName, from] : m.from->fields) {
+      if (dataName == companion) // rotations travel with the displacements
+        continue;
+      const auto to = m.to->fields.find(dataName);
+      if (to == m.to->fields.end())
+        continue; // another partner's data: the mapped mesh does not carry it
+      if (write ? !from.isWritten : !to->second.isRead)
+        continue;
+      MappedField mapped;
+      mapped.mapping = m.active ? m.mapping.get() : nullptr;
+      mapped.source = &from;
+      mapped.target = &to->second;
+      mapped.conservative = !consistent;
+      if (!companion.empty() && consistent)
+        mapped.rotations = &m.from->fields.at(companion);
+      if (!companion.empty() && !consistent)
+        mapped.moments = &m.to->fields.at(companion);
+      (write ? from.writeMappings : to->second.readMappings).push_back(mapped);
+    }
+  }
 }
 
-void ParticipantImpl::reconcile(MeshState& state, std::span<double> values, int components,
-                                bool sum) {
-  if (state.overlap)
-    state.overlap->reconcile(values, components, sum);
+void ParticipantImpl::pushWrittenData(std::optional<double> s) {
+  auto scope = profiler_.scope("mapping.write");
+  for (auto& [meshName, state] : meshes_)
+    for (auto& [dataName, f] : state.fields)
+      if (f.isWritten)
+        f.pushWritten(s);
 }
 
 void ParticipantImpl::pullReadData() {
   auto scope = profiler_.scope("mapping.read");
-  for (auto& m : mappings_) {
-    if (m.config->direction != config::MappingDirection::Read)
-      continue;
-    const std::string& companion = m.mapping->companionData();
-    const bool consistent = m.config->constraint == config::MappingConstraint::Consistent;
-    for (auto& [dataName, target] : m.to->fields) {
-      if (!target.isRead || dataName == companion)
-        continue;
-      const auto found = m.from->fields.find(dataName);
-      if (found == m.from->fields.end())
-        continue;
-      const coupling::Waveform& source = found->second.waveform;
-      // node-to-element: the rotations at the same instants, or the moments produced.
-      const coupling::Waveform* rotations =
-          !companion.empty() && consistent ? &m.from->fields.at(companion).waveform : nullptr;
-      Field* moments = !companion.empty() && !consistent ? &m.to->fields.at(companion) : nullptr;
-      scratch_.resize(target.waveform.valueCount());
-      momentScratch_.resize(moments ? moments->waveform.valueCount() : 0);
-      rotationScratch_.resize(rotations ? rotations->valueCount() : 0);
-      for (int i = 0; i < source.sampleCount(); ++i) {
-        if (rotations)
-          rotations->sample(source.time(i), rotationScratch_);
-        mapSample(m, source.values(i), rotationScratch_, scratch_, momentScratch_,
-                  target.components);
-        if (i == 0)
-          target.waveform.setConstant(scratch_);
-        else
-          target.waveform.append(source.time(i), scratch_);
-        if (moments && i == 0)
-          moments->waveform.setConstant(momentScratch_);
-        else if (moments)
-          moments->waveform.append(source.time(i), momentScratch_);
-      }
-    }
-  }
+  for (auto& [meshName, state] : meshes_)
+    for (auto& [dataName, f] : state.fields)
+      if (f.isRead)
+        f.pullRead();
 }
 
 } // namespace tether::impl

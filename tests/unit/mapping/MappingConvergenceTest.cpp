@@ -110,7 +110,7 @@ TEST(MappingConvergence, SmoothFieldsConvergeAtTheOrderOfEachMethod) {
         std::vector<double> u(3 * in.size(), 0.0), theta(3 * in.size(), 0.0), o(3 * out.size());
         for (std::size_t i = 0; i < in.size(); ++i)
           u[3 * i] = in[i];
-        m->mapWithRotations(u, theta, o);
+        m->map(u, o, 3, {theta, {}}); // through the companion interface
         for (std::size_t i = 0; i < out.size(); ++i)
           out[i] = o[3 * i];
       } else {

@@ -12,6 +12,9 @@ target_link_libraries(sockets-exchange-cost PRIVATE Tether::tether tether_warnin
 # Run through mpi-exchange-cost.sh (both sides, both MPI launch modes).
 add_executable(mpi-exchange-cost mpi_exchange_cost.cpp)
 target_link_libraries(mpi-exchange-cost PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)
+# Run through implicit-window-mpi.sh (explicit and implicit windows against raw MPI, issue 25).
+add_executable(implicit-mpi-window-cost implicit_mpi_window_cost.cpp)
+target_link_libraries(implicit-mpi-window-cost PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)
 # Run through distributed-exchange-cost.sh (R + R ranks, point-to-point vs gather-scatter).
 add_executable(distributed-exchange-cost distributed_exchange_cost.cpp)
 target_link_libraries(distributed-exchange-cost PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)

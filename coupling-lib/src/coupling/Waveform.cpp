@@ -78,6 +78,10 @@ Bracket bracket(const std::vector<double>& times, double s) {
 void Waveform::sample(double s, std::span<double> out) const {
   const Bracket b = bracket(times_, s);
   auto left = values(b.left);
+  if (b.weight == 0.0) { // at a sample (a window end, most reads): a plain copy
+    std::copy(left.begin(), left.end(), out.begin());
+    return;
+  }
   auto right = values(b.right);
   for (int i = 0; i < valueCount_; ++i)
     out[i] = (1.0 - b.weight) * left[i] + b.weight * right[i];
@@ -89,6 +93,12 @@ void Waveform::sample(double s, std::span<const int> ids, int components,
   const double* left = values(b.left).data();
   const double* right = values(b.right).data();
   std::size_t k = 0;
+  if (b.weight == 0.0) { // at a sample: a gather without arithmetic
+    for (int id : ids)
+      for (int c = 0; c < components; ++c, ++k)
+        out[k] = left[static_cast<std::size_t>(id) * components + c];
+    return;
+  }
   for (int id : ids)
     for (int c = 0; c < components; ++c, ++k) {
       const std::size_t i = static_cast<std::size_t>(id) * components + c;

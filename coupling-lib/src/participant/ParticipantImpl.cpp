@@ -2,6 +2,9 @@
 // meshes, set up mappings and the coupling scheme), advance, finalize.
 #include "participant/ParticipantImpl.hpp"
 
+#include "participant/GatherScatterMode.hpp"
+#include "participant/PointToPointMode.hpp"
+
 #include "m2n/InProcessChannel.hpp"
 #include "m2n/MpiChannel.hpp"
 #include "m2n/SocketChannel.hpp"
@@ -89,8 +92,6 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
       f.components = f.config->isVector ? state.config->dimensions : 1;
     }
   exporter_ = std::make_unique<exporting::Exporter>(name_, *participantConfig_);
-  if (!distribution_.isPrimary())
-    replica_ = SchemeStatus{coupling::TimeWindows(*links_.front().config)};
   profiler_.stop();
   logger_.info("participant", "configured from " + config_.file + " (" +
                                   std::to_string(meshes_.size()) + " meshes)");
@@ -139,9 +140,10 @@ void ParticipantImpl::initialize() {
   }
   pointToPoint_ = usesPointToPoint();
   if (pointToPoint_)
-    initializePointToPoint();
+    mode_ = std::make_unique<PointToPointMode>(*this);
   else
-    initializeGatherScatter();
+    mode_ = std::make_unique<GatherScatterMode>(*this);
+  mode_->initialize();
   state_ = State::Initialized;
   std::string partners;
   for (const SchemeLink& link : links_)
@@ -150,29 +152,6 @@ void ParticipantImpl::initialize() {
                std::string("initialized") + (pointToPoint_ ? " (point-to-point exchange)" : "") +
                    ": coupling with " + partners + ", " + std::to_string(windows().totalWindows()) +
                    " time windows of " + std::to_string(windows().windowSize()));
-}
-
-void ParticipantImpl::initializeGatherScatter() {
-  gatherProvidedMeshes();
-  connect();
-  onPrimary([&] { exchangeMeshes(); });
-  distributeReceivedMeshes();
-  allocateFields();
-  if (sendsInitialData())
-    gatherWrittenData(0.0);
-  onPrimary([&] {
-    computeMappings();
-    registerCouplingData();
-    if (schemes_.sendsInitialData()) {
-      if (!initialDataQueried_)
-        logger_.warning("participant", "the configuration initializes data sent by '" + name_ +
-                                           "', but requiresInitialData() was never called");
-      pushWrittenData(std::nullopt);
-    }
-    schemes_.initialize();
-    pullReadData();
-  });
-  shareStatusAndReadData();
 }
 
 void ParticipantImpl::connect() {
@@ -244,33 +223,30 @@ void ParticipantImpl::advance(double dt) {
                 " of the current time window; call "
                 "getMaxTimeStepSize() and limit the solver's step to it");
   auto scope = profiler_.scope("advance", true);
-  if (pointToPoint_) {
-    checkSameStep(dt);
-    schemes_.clearStepFlags();
-    schemes_.addStep(dt);
-    pushWrittenData(schemes_.windows().normalized(schemes_.windows().elapsed()));
-    if (schemes_.windowEndReached())
-      completeWindowHere();
-    return;
-  }
-  gatherWrittenData(dt);
-  if (isSecondary()) {
-    replica_->writeCheckpoint = replica_->readCheckpoint = replica_->windowComplete = false;
-    replica_->windows.addStep(dt);
-    if (replica_->windows.windowEndReached()) {
-      onPrimary([] {}); // the primary completes the window
-      shareStatusAndReadData();
-    }
-    return;
-  }
-  schemes_.clearStepFlags();
-  schemes_.addStep(dt);
-  const auto& windows = schemes_.windows();
-  pushWrittenData(windows.normalized(windows.elapsed()));
-  if (!schemes_.windowEndReached())
-    return;
-  onPrimary([&] { completeWindowHere(); });
-  shareStatusAndReadData();
+  mode_->advance(dt);
+}
+
+bool ParticipantImpl::usesPointToPoint() const {
+  if (m2n::inProcessCouplingActive())
+    return false;
+  // m2n:mpi, m2n:mpi-multiple-ports, or MPMD (which connect() detects).
+  auto pointToPoint = [&](const SchemeLink& link) {
+    const config::M2NConfig* m2n = config_.findM2N(name_, link.partner);
+    return m2n && !m2n->enforceGatherScatter && m2n->type != config::M2NType::Sockets;
+  };
+  const bool all = std::all_of(links_.begin(), links_.end(), pointToPoint);
+  const bool none = std::none_of(links_.begin(), links_.end(), pointToPoint);
+  // On one rank the two modes move the same data; on several, one mode serves all partners.
+  if (!all && !none && distribution_.distributed())
+    throw NotSupportedError("participant '" + name_ +
+                            "' on several ranks exchanges point-to-point with some partners and "
+                            "gather-scatter with others (m2n:sockets or enforce-gather-scatter); "
+                            "give all its m2n the same kind");
+  return all;
+}
+
+const coupling::TimeWindows& ParticipantImpl::windows() const {
+  return mode_->windows();
 }
 
 void ParticipantImpl::completeWindowHere() {
@@ -330,7 +306,7 @@ bool ParticipantImpl::isCouplingOngoing() const {
 
 bool ParticipantImpl::isTimeWindowComplete() const {
   requireState(State::Initialized, "isTimeWindowComplete()");
-  return replica_ ? replica_->windowComplete : schemes_.isTimeWindowComplete();
+  return mode_->isTimeWindowComplete();
 }
 
 double ParticipantImpl::getMaxTimeStepSize() const {
@@ -354,12 +330,12 @@ bool ParticipantImpl::sendsInitialData() const {
 
 bool ParticipantImpl::requiresWritingCheckpoint() {
   requireState(State::Initialized, "requiresWritingCheckpoint()");
-  return replica_ ? replica_->writeCheckpoint : schemes_.requiresWritingCheckpoint();
+  return mode_->requiresWritingCheckpoint();
 }
 
 bool ParticipantImpl::requiresReadingCheckpoint() {
   requireState(State::Initialized, "requiresReadingCheckpoint()");
-  return replica_ ? replica_->readCheckpoint : schemes_.requiresReadingCheckpoint();
+  return mode_->requiresReadingCheckpoint();
 }
 
 void ParticipantImpl::startProfilingSection(std::string_view name) {

@@ -10,6 +10,7 @@
 #include "mesh/Mesh.hpp"
 #include "participant/DataContext.hpp"
 #include "participant/Distribution.hpp"
+#include "participant/ExchangeMode.hpp"
 #include "participant/OverlapExchange.hpp"
 #include "utils/Logger.hpp"
 #include "utils/Profiler.hpp"
@@ -82,6 +83,9 @@ struct SchemeStatus {
 };
 
 class ParticipantImpl {
+  friend class GatherScatterMode;
+  friend class PointToPointMode;
+
 public:
   /// `communicator` points to an MPI_Comm (nullptr: MPI_COMM_WORLD, or this application's part
   /// of it in an MPMD launch); used only when size > 1 or the m2n is MPI.
@@ -133,39 +137,16 @@ private:
   void checkIds(const MeshState& mesh, std::span<const int> ids, const char* method) const;
   std::vector<int> accessibleVertices(const MeshState& mesh) const;
 
-  // Scheme state: from the scheme on the primary, from the primary's last status elsewhere.
-  const coupling::TimeWindows& windows() const;
-  bool isSecondary() const { return replica_.has_value(); }
   /// Visible vertex count of a mesh on this rank (a primary's global mesh holds all ranks').
   int localVertexCount(const MeshState& mesh) const;
-
-  // Distributed participants (ParticipantDistribution.cpp); no-ops on one rank.
+  const coupling::TimeWindows& windows() const;
   /// Runs f on the primary; its failure reaches every rank (the primary rethrows its own).
   template <class F> void onPrimary(F&& f);
-  void gatherProvidedMeshes();
+  /// The whole provided mesh on the primary, rankVertices = each rank's block (no-op on one).
   void gatherProvidedMesh(MeshState& state);
-  void distributeReceivedMeshes();
-  void gatherWrittenData(double dt);
-  /// All ranks must advance by the same dt (checked on the primary, shared with all).
-  void checkSameStep(double dt);
-
-  // Point-to-point mode (PointToPointSetup.cpp, ReceivedPartition.cpp).
+  /// Point-to-point for every partner (m2n:mpi, m2n:mpi-multiple-ports, MPMD), else
+  /// gather-scatter; mixed partners only on one rank.
   bool usesPointToPoint() const;
-  void initializePointToPoint();
-  void initializeGatherScatter();
-  /// Runs f on every rank; the first failure reaches all ranks.
-  template <class F> void onEveryRank(F&& f);
-  /// (receiver, mesh) of one scheme's pair, in an order both participants derive.
-  std::vector<std::pair<std::string, std::string>> exchangedMeshes(const SchemeLink& link) const;
-  std::vector<double> receivedMeshNeeds(const MeshState& state) const;
-  void partitionReceivedMesh(MeshState& state, const std::vector<int>& providerCounts,
-                             m2n::Channel& provider);
-  void adoptCommunicationMap(MeshState& state, const std::vector<int>& message,
-                             m2n::Channel& receiver);
-  /// Written values on a received mesh: the copies on several ranks made equal (sum: the
-  /// partial sums of a conservative mapping added up).
-  void reconcile(MeshState& state, std::span<double> values, int components, bool sum);
-  void shareStatusAndReadData();
 
   // initialize() steps
   /// Connects to every partner, in configuration order (one global order: no circular wait).
@@ -195,7 +176,6 @@ private:
   int rank_;
   int size_;
   Distribution distribution_;
-  std::optional<SchemeStatus> replica_; // non-primary ranks only
   bool mpiUsed_ = false;
   bool pointToPoint_ = false; // every rank exchanges its own part (m2n:mpi, MPMD)
   config::Configuration config_;
@@ -208,6 +188,7 @@ private:
   std::vector<std::unique_ptr<coupling::CouplingScheme>> schemeStates_; // one per scheme
   coupling::SchemeComposition schemes_;                                 // the schemes acting as one
   std::unique_ptr<exporting::Exporter> exporter_;
+  std::unique_ptr<ExchangeMode> mode_; // from initialize()
   State state_ = State::Constructed;
   bool initialDataQueried_ = false;
 };

@@ -15,6 +15,10 @@ target_link_libraries(mpi-exchange-cost PRIVATE Tether::tether MPI::MPI_CXX teth
 # Run through implicit-window-mpi.sh (explicit and implicit windows against raw MPI, issue 25).
 add_executable(implicit-mpi-window-cost implicit_mpi_window_cost.cpp)
 target_link_libraries(implicit-mpi-window-cost PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)
+# The same case through preCICE's API on Tether (adapters/precice-compat); precice-side-by-side.sh
+# builds this source against preCICE itself too.
+add_executable(precice-window-cost precice_window_cost.cpp)
+target_link_libraries(precice-window-cost PRIVATE precice::precice MPI::MPI_CXX tether_warnings)
 # Run through distributed-exchange-cost.sh (R + R ranks, point-to-point vs gather-scatter).
 add_executable(distributed-exchange-cost distributed_exchange_cost.cpp)
 target_link_libraries(distributed-exchange-cost PRIVATE Tether::tether MPI::MPI_CXX tether_warnings)

@@ -9,6 +9,7 @@
 #include <tether/tether.hpp>
 
 #include "ExchangeBenchmarkConfig.hpp"
+#include "RawMpiPort.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -96,27 +97,6 @@ double raw(MPI_Comm comm, int peer, bool fluid, int n) {
   return std::chrono::duration<double>(Clock::now() - start).count() / windows;
 }
 
-// Between separate jobs: our own port, published the same way Tether does (temp + rename).
-MPI_Comm rawPortConnection(const std::filesystem::path& dir, bool fluid) {
-  const auto file = dir / "raw-port";
-  MPI_Comm inter;
-  if (fluid) {
-    char port[MPI_MAX_PORT_NAME];
-    MPI_Open_port(MPI_INFO_NULL, port);
-    std::ofstream(dir / "raw-port.tmp") << port << '\n';
-    std::filesystem::rename(dir / "raw-port.tmp", file);
-    MPI_Comm_accept(port, MPI_INFO_NULL, 0, MPI_COMM_SELF, &inter);
-    MPI_Close_port(port);
-  } else {
-    std::string port;
-    for (int i = 0; i < 3000 && !(std::ifstream(file) >> port); ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::filesystem::remove(file);
-    MPI_Comm_connect(port.c_str(), MPI_INFO_NULL, 0, MPI_COMM_SELF, &inter);
-  }
-  return inter;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -140,7 +120,7 @@ int main(int argc, char** argv) {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     seconds = raw(MPI_COMM_WORLD, 1 - rank, fluid, n);
   } else {
-    MPI_Comm inter = rawPortConnection(dir, fluid);
+    MPI_Comm inter = tether::benchmarks::rawPortConnection(dir, fluid);
     seconds = raw(inter, 0, fluid, n);
     MPI_Comm_disconnect(&inter);
   }

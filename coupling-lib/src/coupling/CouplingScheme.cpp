@@ -3,6 +3,7 @@
 #include <tether/Error.hpp>
 
 #include <algorithm>
+#include <utility>
 
 namespace tether::coupling {
 
@@ -155,7 +156,7 @@ void CouplingScheme::startIterations() {
   // window would cost a pass over memory per field (about 3 ms for 1e6 vectors).
   forEachData([](CouplingData& d) {
     if (d.tracked) {
-      auto start = d.waveform->values(0);
+      auto start = std::as_const(*d.waveform).values(0); // read only: keeps the sample's id
       d.previousIteration.assign(start.begin(), start.end());
     }
   });
@@ -255,7 +256,8 @@ bool CouplingScheme::measureAndAccelerate() {
   for (std::size_t i = 0; i < measures_.size(); ++i) {
     ConvergenceMeasure& m = measures_[i];
     CouplingData* d = find(m.config().data, m.config().mesh);
-    const bool ok = m.measure(d->previousIteration, d->waveform->last(), measureProducts_[i]);
+    const bool ok =
+        m.measure(d->previousIteration, std::as_const(*d->waveform).last(), measureProducts_[i]);
     allConverged = allConverged && ok;
     oneSuffices = oneSuffices || (ok && m.config().suffices);
     report += (report.empty() ? "" : "; ") + m.describe();
@@ -283,7 +285,7 @@ bool CouplingScheme::measureAndAccelerate() {
     accelerate();
   forEachData([](CouplingData& d) {
     if (d.tracked) {
-      auto end = d.waveform->last();
+      auto end = std::as_const(*d.waveform).last();
       d.previousIteration.assign(end.begin(), end.end());
     }
   });

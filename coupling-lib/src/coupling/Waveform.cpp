@@ -3,8 +3,14 @@
 #include <tether/Error.hpp>
 
 #include <algorithm>
+#include <atomic>
 
 namespace tether::coupling {
+
+std::uint64_t Waveform::freshId() {
+  static std::atomic<std::uint64_t> next{1}; // participants may run in threads of one process
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
 
 void Waveform::resize(int valueCount) {
   valueCount_ = valueCount;
@@ -12,10 +18,12 @@ void Waveform::resize(int valueCount) {
   samples_.clear();
   spare_.clear();
   samples_.emplace_back(valueCount, 0.0);
+  ids_.assign(1, freshId());
 }
 
 void Waveform::keepStartOnly() {
   times_.resize(1);
+  ids_.resize(1);
   while (samples_.size() > 1) {
     spare_.push_back(std::move(samples_.back()));
     samples_.pop_back();
@@ -25,6 +33,7 @@ void Waveform::keepStartOnly() {
 void Waveform::setConstant(std::span<const double> values) {
   keepStartOnly();
   samples_.front().assign(values.begin(), values.end());
+  ids_.front() = freshId();
 }
 
 std::span<double> Waveform::appendSlot(double s) {
@@ -33,6 +42,7 @@ std::span<double> Waveform::appendSlot(double s) {
   if (s <= times_.back() + sameInstant && times_.size() > 1)
     return last();
   times_.push_back(s);
+  ids_.push_back(freshId());
   if (spare_.empty()) {
     samples_.emplace_back(valueCount_);
   } else {
@@ -51,8 +61,10 @@ void Waveform::append(double s, std::span<const double> values) {
 }
 
 void Waveform::moveToNextWindow() {
-  if (times_.size() > 1)
+  if (times_.size() > 1) {
     std::swap(samples_.front(), samples_.back());
+    std::swap(ids_.front(), ids_.back());
+  }
   keepStartOnly();
 }
 

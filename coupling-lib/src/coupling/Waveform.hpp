@@ -4,6 +4,7 @@
 // (preCICE v3 waveform degree 1). Each sample owns its buffer, so starting the next window
 // swaps buffers instead of copying, and a receive can write straight into a new sample; dropped
 // buffers are kept for reuse, so a steady run allocates nothing.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,8 +18,16 @@ public:
   int valueCount() const { return valueCount_; }
   int sampleCount() const { return static_cast<int>(times_.size()); }
   double time(int sample) const { return times_[sample]; }
-  std::span<double> values(int sample) { return samples_[sample]; }
+  /// Writable values of a sample: they are taken to change (the sample gets a new id()).
+  std::span<double> values(int sample) {
+    ids_[sample] = freshId();
+    return samples_[sample];
+  }
   std::span<const double> values(int sample) const { return samples_[sample]; }
+  /// Identifies a sample's content: a new id whenever it may have been written, the same one
+  /// when only moved (moveToNextWindow takes the last sample's id to the start), so a mapping can
+  /// tell a start sample it has already mapped as the previous window's end.
+  std::uint64_t id(int sample) const { return ids_[sample]; }
   std::span<double> last() { return values(sampleCount() - 1); }
   std::span<const double> last() const { return values(sampleCount() - 1); }
 
@@ -39,7 +48,10 @@ public:
   void sample(double s, std::span<const int> ids, int components, std::span<double> out) const;
 
 private:
+  static std::uint64_t freshId();
+
   int valueCount_ = 0;
+  std::vector<std::uint64_t> ids_; // per sample
   std::vector<double> times_;
   std::vector<std::vector<double>> samples_;
   std::vector<std::vector<double>> spare_; // buffers of dropped samples, for reuse

@@ -54,11 +54,25 @@ void DataContext::pushWritten(std::optional<double> s) {
 }
 
 void DataContext::pullRead() {
-  for (const MappedField& m : readMappings) {
+  // A plain mapping into one target may reuse the mapped start: no companion, whose other
+  // waveform could have changed, and no second mapping writing the same target.
+  const bool reusable = readMappings.size() == 1;
+  for (MappedField& m : readMappings) {
     const coupling::Waveform& source = m.source->waveform;
     if (m.rotations)
       rotationScratch_.resize(m.rotations->waveform.valueCount());
-    for (int i = 0; i < source.sampleCount(); ++i) {
+    const bool plain = reusable && m.mapping && !m.rotations && !m.moments;
+    int first = 0;
+    if (plain && source.id(0) == m.lastFrom && waveform.sampleCount() > 1) {
+      waveform.moveToNextWindow(); // the previous window's mapped end is this window's start
+      first = 1;
+    } else if (plain && source.id(0) == m.startFrom) {
+      waveform.keepStartOnly(); // another iteration of the same window
+      first = 1;
+    }
+    m.startFrom = source.id(0);
+    m.lastFrom = source.id(source.sampleCount() - 1);
+    for (int i = first; i < source.sampleCount(); ++i) {
       const std::optional<double> s = i == 0 ? std::nullopt : std::optional(source.time(i));
       const std::span<double> out = slotFor(waveform, s);
       const std::span<double> moments =

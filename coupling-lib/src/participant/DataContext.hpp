@@ -11,6 +11,7 @@
 #include "mapping/Mapping.hpp"
 #include "participant/OverlapExchange.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -29,6 +30,9 @@ struct MappedField {
   const DataContext* rotations = nullptr;
   DataContext* moments = nullptr;
   bool conservative = false; // partial sums on a shared vertex are added, not overwritten
+  // Read mappings: the source samples (Waveform::id) last mapped into the target's start and end,
+  // so a start that is the previous window's end (or this window's, repeated) is not mapped again.
+  std::uint64_t startFrom = 0, lastFrom = 0;
 };
 
 struct DataContext {

@@ -6,7 +6,7 @@
 # give its install prefix. Usage: benchmarks/precice-side-by-side.sh PRECICE_PREFIX [BUILD_DIR]
 set -eu
 prefix=$1
-build=${2:-build}
+build=$(cd "${2:-build}" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
 export OMPI_MCA_oob_tcp_if_include=lo OMPI_MCA_btl_tcp_if_include=lo
 dir=$(mktemp -d /tmp/tether-precice-side-by-side.XXXXXX)
@@ -16,6 +16,7 @@ trap 'kill $server 2>/dev/null; rm -rf "$dir"' EXIT INT TERM
 while [ ! -s "$dir/uri" ]; do sleep 0.05; done
 mpicxx -std=c++17 -O2 -DNDEBUG -I"$prefix/include" -o "$dir/precice-window-cost" \
   "$here/precice_window_cost.cpp" -L"$prefix/lib" -Wl,-rpath,"$prefix/lib" -lprecice
+cd "$dir" # preCICE writes its iteration and convergence logs into the working directory
 run="mpirun --bind-to none --oversubscribe --ompi-server file:$dir/uri -np 1"
 side() { # program vertices folder -> "vertices explicit implicit"
   $run "$1" Solid "$2" "$3" > /dev/null &

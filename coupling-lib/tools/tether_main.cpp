@@ -34,6 +34,8 @@ int validate(const std::vector<std::string>& args) {
   const std::vector<tether::ConfigError> errors =
       tether::config::validateConfiguration(args[0], participant);
   if (errors.empty()) {
+    for (const std::string& w : tether::config::parseConfiguration(args[0]).warnings)
+      std::cerr << "warning: " << w << '\n';
     std::cout << args[0] << ": valid"
               << (participant.empty() ? "" : " for participant '" + participant + "'") << '\n';
     return 0;

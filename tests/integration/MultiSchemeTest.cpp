@@ -166,6 +166,71 @@ TEST(MultiScheme, ReferenceDependsOnTheSchemes) {
             net::reference(net::multiStar()).at("Solid2-Fluid"));
 }
 
+// One field sent in two schemes (preCICE's flow-around-controlled-moving-cylinder sends the
+// cylinder displacement to the fluid and to the controller): A writes 10 w in window w; B, the
+// second of a serial-explicit scheme, reads this window's value, C, in a parallel-explicit one,
+// the previous window's (0 in window 1) — from the one waveform, moved on after both sent it.
+// Window 1 of B starts from its first sample (no initial data).
+TEST(MultiScheme, AFieldSentToTwoPartnersReachesBoth) {
+  const std::string xml = R"(<?xml version="1.0"?>
+<precice-configuration>
+  <log enabled="false"/>
+  <data:scalar name="FromA"/>
+  <mesh name="A-Mesh" dimensions="2"><use-data name="FromA"/></mesh>
+  <participant name="A"><provide-mesh name="A-Mesh"/><write-data name="FromA" mesh="A-Mesh"/></participant>
+  <participant name="B"><receive-mesh name="A-Mesh" from="A" api-access="true"/><read-data name="FromA" mesh="A-Mesh"/></participant>
+  <participant name="C"><receive-mesh name="A-Mesh" from="A" api-access="true"/><read-data name="FromA" mesh="A-Mesh"/></participant>
+  <m2n:sockets acceptor="A" connector="B"/>
+  <m2n:sockets acceptor="A" connector="C"/>
+  <coupling-scheme:parallel-explicit>
+    <participants first="A" second="C"/><max-time-windows value="3"/><time-window-size value="1"/>
+    <exchange data="FromA" mesh="A-Mesh" from="A" to="C"/>
+  </coupling-scheme:parallel-explicit>
+  <coupling-scheme:serial-explicit>
+    <participants first="A" second="B"/><max-time-windows value="3"/><time-window-size value="1"/>
+    <exchange data="FromA" mesh="A-Mesh" from="A" to="B"/>
+  </coupling-scheme:serial-explicit>
+</precice-configuration>
+)";
+  const std::string path = tether::testing::writeConfig("multi-scheme-one-field-two-partners", xml);
+  auto reader = [&](const std::string& name, std::vector<double>& reads) {
+    tether::Participant p(name, path, 0, 1);
+    const double box[] = {-1.0, 1.0, -1.0, 1.0};
+    p.setMeshAccessRegion("A-Mesh", box);
+    p.initialize();
+    tether::VertexID id;
+    double x[2];
+    p.getMeshVertexIDsAndCoordinates("A-Mesh", {&id, 1}, x);
+    while (p.isCouplingOngoing()) {
+      double v;
+      p.readData("A-Mesh", "FromA", {&id, 1}, 0.0, {&v, 1}); // the window start
+      reads.push_back(v);
+      p.readData("A-Mesh", "FromA", {&id, 1}, p.getMaxTimeStepSize(), {&v, 1});
+      reads.push_back(v);
+      p.advance(p.getMaxTimeStepSize());
+    }
+    p.finalize();
+  };
+  std::vector<double> b, c;
+  tether::testing::runCoupledAll({[&] {
+                                    tether::Participant p("A", path, 0, 1);
+                                    const double x[] = {0.0, 0.0};
+                                    const tether::VertexID id = p.setMeshVertex("A-Mesh", x);
+                                    p.initialize();
+                                    for (int w = 1; p.isCouplingOngoing(); ++w) {
+                                      const double v = 10.0 * w;
+                                      p.writeData("A-Mesh", "FromA", {&id, 1}, {&v, 1});
+                                      p.advance(p.getMaxTimeStepSize());
+                                    }
+                                    p.finalize();
+                                  },
+                                  [&] { reader("B", b); }, [&] { reader("C", c); }});
+  // (start, end) per window: B's window runs from A's previous value to this one, which needs
+  // both samples even though A's other scheme (listed first) completed its window before.
+  EXPECT_EQ(b, (std::vector<double>{10, 10, 10, 20, 20, 30}));
+  EXPECT_EQ(c, (std::vector<double>{0, 0, 10, 10, 20, 20}));
+}
+
 TEST(MultiScheme, ADeadSolidEndsTheMultiScheme) {
   const net::Network n = net::multiStar();
   const std::string path =

@@ -10,7 +10,8 @@
 
 namespace {
 
-std::string config(const std::string& scheme, bool initializeB, int iterations = 2) {
+std::string config(const std::string& scheme, bool initializeB, int iterations = 2,
+                   bool initializeA = false) {
   const bool implicit = scheme.find("implicit") != std::string::npos;
   return R"(<?xml version="1.0"?>
 <precice-configuration>
@@ -43,7 +44,8 @@ std::string config(const std::string& scheme, bool initializeB, int iterations =
                          "\"/><min-iterations value=\"" + std::to_string(iterations) + "\"/>"
                    : "") +
          R"(
-    <exchange data="FromA" mesh="A-Mesh" from="A" to="B"/>
+    <exchange data="FromA" mesh="A-Mesh" from="A" to="B" initialize=")" +
+         (initializeA ? "true" : "false") + R"("/>
     <exchange data="FromB" mesh="A-Mesh" from="B" to="A" initialize=")" +
          (initializeB ? "true" : "false") + R"("/>
   </coupling-scheme:)" +
@@ -70,7 +72,7 @@ std::vector<Read> participate(const std::string& path, const std::string& name, 
   const tether::VertexID id = p.setMeshVertex(mesh, x);
   if (p.requiresInitialData()) {
     const double init[] = {base - 1.0};
-    p.writeData(mesh, "FromB", {&id, 1}, init);
+    p.writeData(mesh, isA ? "FromA" : "FromB", {&id, 1}, init);
   }
   p.initialize();
   std::vector<Read> reads;
@@ -118,6 +120,38 @@ TEST(SchemeSemantics, SerialExplicitStaggers) {
 TEST(SchemeSemantics, SerialExplicitWithInitialDataFromTheSecond) {
   const Reads r = run("serial-explicit", true);
   EXPECT_EQ(r.a, (std::vector<Read>{{1, 1, 99}, {2, 1, 111}, {3, 1, 121}}));
+}
+
+// preCICE's semantics: the first participant's initial data is the start of the second's first
+// window; the second reads it at the window start and A's window 1 at the window end.
+TEST(SchemeSemantics, SerialExplicitWithInitialDataFromTheFirst) {
+  const std::string path = tether::testing::writeConfig(
+      "semantics-serial-first-init", config("serial-explicit", false, 2, /*initializeA=*/true));
+  std::vector<double> startReads, endReads;
+  std::vector<Read> a;
+  tether::testing::runCoupled(
+      [&] { a = participate(path, "A", 0.0); },
+      [&] {
+        tether::Participant p("B", path, 0, 1);
+        const double x[] = {0.0, 0.0};
+        const tether::VertexID id = p.setMeshVertex("B-Mesh", x);
+        EXPECT_FALSE(p.requiresInitialData());
+        p.initialize();
+        for (int w = 1; p.isCouplingOngoing(); ++w) {
+          double v[1];
+          p.readData("B-Mesh", "FromA", {&id, 1}, 0.0, v);
+          startReads.push_back(v[0]);
+          p.readData("B-Mesh", "FromA", {&id, 1}, p.getMaxTimeStepSize(), v);
+          endReads.push_back(v[0]);
+          const double out[] = {100.0 + 10.0 * w + 1};
+          p.writeData("B-Mesh", "FromB", {&id, 1}, out);
+          p.advance(p.getMaxTimeStepSize());
+        }
+        p.finalize();
+      });
+  EXPECT_EQ(startReads, (std::vector<double>{-1, 11, 21})); // A's initial value, then A's ends
+  EXPECT_EQ(endReads, (std::vector<double>{11, 21, 31}));
+  EXPECT_EQ(a, (std::vector<Read>{{1, 1, 0}, {2, 1, 111}, {3, 1, 121}}));
 }
 
 TEST(SchemeSemantics, ParallelExplicitLagsBoth) {

@@ -1,7 +1,7 @@
 // Semantic checks of a participant in several coupling schemes (preCICE's compositional
 // coupling): at most one implicit scheme per participant, one scheme per pair, the same time
-// windows in all of a participant's schemes, no cycle of schemes, each field exchanged in one
-// scheme only, and every received mesh coming from a partner of some scheme.
+// windows in all of a participant's schemes, no cycle of schemes, a received field in one scheme
+// only (a sent one may go to several partners), and every received mesh coming from a partner.
 #include "config/SemanticChecks.hpp"
 
 #include <algorithm>
@@ -58,21 +58,26 @@ void checkOneImplicit(CheckContext& c, const std::string& participant,
   }
 }
 
+// A field may be sent to several partners (one waveform, moved on after the last scheme sent
+// it); one that is received must come in one scheme and go nowhere else.
 void checkFieldsInOneScheme(CheckContext& c, const std::string& participant,
                             const std::vector<const CouplingSchemeConfig*>& schemes) {
-  std::map<std::pair<std::string, std::string>, const CouplingSchemeConfig*> exchangedIn;
+  std::map<std::pair<std::string, std::string>, std::pair<const CouplingSchemeConfig*, bool>> seen;
   for (const CouplingSchemeConfig* s : schemes)
     for (const ExchangeConfig& e : s->exchanges) {
       if (e.from != participant && e.to != participant)
         continue;
-      const auto [it, inserted] = exchangedIn.emplace(std::pair{e.data, e.mesh}, s);
-      if (!inserted && it->second != s)
-        c.diagnostics.report(e.where, "exchange", "data",
-                             "data " + quoted(e.data) + " on mesh " + quoted(e.mesh) +
-                                 " is already exchanged by " + quoted(participant) + " in " +
-                                 lineOf(*it->second) +
-                                 "; a field may be exchanged in one coupling scheme only",
-                             "exchange a separate data field (or mesh) with each partner");
+      const bool received = e.to == participant;
+      const auto [it, inserted] = seen.emplace(std::pair{e.data, e.mesh}, std::pair{s, received});
+      if (inserted || it->second.first == s || (!received && !it->second.second))
+        continue;
+      c.diagnostics.report(e.where, "exchange", "data",
+                           "data " + quoted(e.data) + " on mesh " + quoted(e.mesh) +
+                               " is already exchanged by " + quoted(participant) + " in " +
+                               lineOf(*it->second.first) + " and " + quoted(participant) +
+                               " receives it in one of them; a received "
+                               "field may be exchanged in one coupling scheme only",
+                           "exchange a separate data field (or mesh) with each partner");
     }
 }
 

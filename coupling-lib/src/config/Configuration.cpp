@@ -74,6 +74,8 @@ Configuration read(const std::string& path, Diagnostics& diagnostics) {
     return {};
   Configuration config = buildConfiguration(root, path, diagnostics);
   checkSemantics(config, diagnostics);
+  for (std::string& w : diagnostics.takeWarnings())
+    config.warnings.push_back(std::move(w));
   return config;
 }
 

@@ -255,6 +255,9 @@ struct Configuration {
   std::vector<ParticipantConfig> participants;
   std::vector<M2NConfig> m2ns;
   std::vector<CouplingSchemeConfig> couplingSchemes;
+  /// Accepted but deprecated spellings, "file:line: <element> ...: what to write instead";
+  /// the participant logs them, `tether validate` prints them.
+  std::vector<std::string> warnings;
 
   const DataConfig* findData(const std::string& name) const;
   const MeshConfig* findMesh(const std::string& name) const;

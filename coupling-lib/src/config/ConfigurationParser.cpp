@@ -180,7 +180,8 @@ WatchPointConfig parseWatchPoint(const xmlNode* node, NodeReader& r) {
   return w;
 }
 
-ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r) {
+ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r,
+                                   std::vector<std::string>& warnings) {
   ParticipantConfig p;
   p.name = r.text(node, "name");
   p.where = r.where(node);
@@ -194,6 +195,15 @@ ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r) {
       m.mesh = r.text(child, "name");
       m.from = r.text(child, "from");
       m.apiAccess = r.boolean(child, "api-access", m.apiAccess);
+      if (r.text(child, "direct-access", "") != "") {
+        // preCICE before 3.2 called api-access direct-access; preCICE 3.4 still reads it.
+        m.apiAccess = r.text(child, "api-access", "") != ""
+                          ? m.apiAccess
+                          : r.boolean(child, "direct-access", false);
+        warnings.push_back(r.where(child).file + ":" + std::to_string(r.where(child).line) +
+                           ": <receive-mesh> attribute 'direct-access' is deprecated; it is "
+                           "called 'api-access' since preCICE v3.2");
+      }
       m.safetyFactor = r.number(child, "safety-factor", m.safetyFactor);
       m.geometricFilter = r.text(child, "geometric-filter", m.geometricFilter);
       m.where = r.where(child);
@@ -259,7 +269,7 @@ Configuration buildConfiguration(const xmlNode* root, const std::string& file,
     } else if (name == "mesh") {
       config.meshes.push_back(parseMesh(child, r));
     } else if (name == "participant") {
-      config.participants.push_back(parseParticipant(child, r));
+      config.participants.push_back(parseParticipant(child, r, config.warnings));
     } else if (name.rfind("m2n:", 0) == 0) {
       config.m2ns.push_back(parseM2N(child, r));
     } else if (name.rfind("coupling-scheme:", 0) == 0) {

@@ -208,17 +208,6 @@ void checkExchange(CheckContext& c, const CouplingSchemeConfig& s, const Exchang
                          "mesh " + quoted(e.mesh) + " does not use data " + quoted(e.data),
                          "add <use-data name=\"" + e.data + "\"/> to <mesh name=\"" + e.mesh +
                              "\">");
-  // preCICE: in a serial scheme the first participant computes the first window before anything
-  // arrives from the second, so only the second participant may initialize data.
-  if (s.isSerial() && e.initialize && e.from == s.first)
-    c.diagnostics.report(
-        e.where, "exchange", "initialize",
-        "the first participant " + quoted(s.first) +
-            " of a serial coupling scheme cannot initialize data: it would wait in "
-            "initialize() for data the second participant only sends after its "
-            "first time window (deadlock)",
-        "only the second participant " + quoted(s.second) +
-            " of a serial scheme may use initialize=\"true\"");
 }
 
 bool isExchanged(const CouplingSchemeConfig& s, const std::string& data, const std::string& mesh) {

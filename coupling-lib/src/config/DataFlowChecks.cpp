@@ -67,12 +67,13 @@ void checkWrittenDataIsSent(CheckContext& c, const ParticipantConfig& p) {
     const bool sent = anyExchange(c.config, [&](const ExchangeConfig& e) {
       return e.from == p.name && e.data == w.data && contains(meshes, e.mesh);
     });
+    // A warning, as preCICE accepts it: the values may be meant for an export only.
     if (!sent)
-      c.diagnostics.report(w.where, "write-data", "name",
-                           "data " + quoted(w.data) + " written by " + quoted(p.name) +
-                               " on mesh " + quoted(w.mesh) + " is never exchanged",
-                           "add <exchange data=\"" + w.data + "\" mesh=\"" + meshes.back() +
-                               "\" from=\"" + p.name + "\" to=\"...\"/> to its coupling scheme");
+      c.diagnostics.warn(w.where, "write-data", "name",
+                         "data " + quoted(w.data) + " written by " + quoted(p.name) + " on mesh " +
+                             quoted(w.mesh) + " is never exchanged",
+                         "add <exchange data=\"" + w.data + "\" mesh=\"" + meshes.back() +
+                             "\" from=\"" + p.name + "\" to=\"...\"/> to its coupling scheme");
   }
 }
 

@@ -24,6 +24,16 @@ public:
                        std::move(problem), std::move(hint)));
   }
 
+  /// Something preCICE accepts that is likely a mistake, or a deprecated spelling: reported, never
+  /// an error ("file:line: <element> attribute 'a': problem (hint)").
+  void warn(const SourceLocation& where, std::string element, std::string attribute,
+            std::string problem, std::string hint = {}) {
+    warnings_.push_back(ConfigError(where.file, where.line, std::move(element),
+                                    std::move(attribute), std::move(problem), std::move(hint))
+                            .what());
+  }
+  std::vector<std::string> takeWarnings() { return std::move(warnings_); }
+
   bool hasErrors() const { return !errors_.empty(); }
   std::size_t count() const { return errors_.size(); }
   std::vector<ConfigError> take() { return std::move(errors_); }
@@ -31,6 +41,7 @@ public:
 private:
   bool collectAll_;
   std::vector<ConfigError> errors_;
+  std::vector<std::string> warnings_;
 };
 
 } // namespace tether::config

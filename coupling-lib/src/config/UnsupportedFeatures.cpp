@@ -68,14 +68,13 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
   return false;
 }
 
-/// Attributes of implemented elements that Tether does not implement.
+/// Attributes of implemented elements that Tether does not implement (none at present: the
+/// schema lists what Tether reads; this is where a refused attribute would be named).
 bool unsupportedAttribute(const std::string& element, const std::string& attribute,
                           Unsupported& out) {
-  if (element == "receive-mesh" && attribute == "direct-access") {
-    out = {"attribute 'direct-access' is not supported yet",
-           "it is called 'api-access' since preCICE v3.2"};
-    return true;
-  }
+  (void)element;
+  (void)attribute;
+  (void)out;
   return false;
 }
 

@@ -15,6 +15,9 @@ struct CouplingData {
   bool substeps = true; // send every sample of the window, not only its end
   bool initialize = false;
   Waveform* waveform = nullptr; // owned by the participant's field store
+  /// False for a field this participant sends in several schemes, in all but the scheme that
+  /// completes its window last: the waveform moves on once, after every scheme has sent it.
+  bool movesWaveform = true;
   /// Window-end values that the solvers were given in the previous iteration (x_k); kept only
   /// when `tracked` (a measured or accelerated field of an implicit scheme's second participant).
   std::vector<double> previousIteration;

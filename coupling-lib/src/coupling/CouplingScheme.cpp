@@ -86,10 +86,15 @@ void CouplingScheme::initialize() {
       throw Error("internal: no channel to '" + p.name + "' in the coupling scheme of '" + local_ +
                   "'");
   initializeMeasuresAndAcceleration();
+  // Initial data goes first participant first in every scheme; in a serial scheme the first's
+  // initial values are the start of the second's first window (what it reads at the window
+  // start), then the first's window 1 arrives as its end.
   const bool serial = config_.isSerial();
   if (serial && isFirst_) {
+    sendInitialFields(only());
     receiveInitialFields(only());
   } else if (serial) {
+    receiveInitialFields(only());
     sendInitialFields(only());
     receiveFields(only(), /*lagged=*/false); // the first participant's window 1
   } else if (isFirst_) {
@@ -165,7 +170,10 @@ void CouplingScheme::startIterations() {
 }
 
 void CouplingScheme::moveToNextWindow() {
-  forEachData([](CouplingData& d) { d.waveform->moveToNextWindow(); });
+  forEachData([](CouplingData& d) {
+    if (d.movesWaveform)
+      d.waveform->moveToNextWindow();
+  });
   windows_.nextWindow();
   windowComplete_ = true;
   startIterations();

@@ -74,6 +74,8 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
   if (links_.empty())
     throw Error("participant '" + name_ + "' takes part in no coupling scheme in " + config_.file);
   logger_.configure(config_.log);
+  for (const std::string& w : config_.warnings)
+    logger_.warning("config", w);
   profiler_.configure(config_.profiling);
   profiler_.start("construction", true);
 

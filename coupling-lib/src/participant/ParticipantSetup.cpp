@@ -155,6 +155,20 @@ void ParticipantImpl::checkCompanion(const MappingState& m) const {
 }
 
 void ParticipantImpl::registerCouplingData() {
+  // A field sent in several schemes moves on with the scheme that completes its window last:
+  // the implicit one first, then the explicit ones in configuration order (SchemeComposition).
+  auto order = [&](const config::CouplingSchemeConfig* s) {
+    const auto index = s - config_.couplingSchemes.data();
+    return (s->isImplicit() ? 0 : 1) * static_cast<long>(config_.couplingSchemes.size()) + index;
+  };
+  std::map<std::pair<std::string, std::string>, const config::CouplingSchemeConfig*> mover;
+  for (const SchemeLink& link : links_)
+    for (const auto& e : link.config->exchanges)
+      if (e.from == name_) {
+        auto& m = mover[{e.data, e.mesh}];
+        if (!m || order(link.config) > order(m))
+          m = link.config;
+      }
   for (SchemeLink& link : links_)
     for (const auto& e : link.config->exchanges) {
       // This pair's exchanges only (a multi scheme's controller has one link per member).
@@ -168,6 +182,8 @@ void ParticipantImpl::registerCouplingData() {
       d.substeps = e.substeps;
       d.initialize = e.initialize;
       d.waveform = &f.waveform;
+      if (e.from == name_)
+        d.movesWaveform = mover.at({e.data, e.mesh}) == link.config;
       const MeshState& mesh = meshes_.at(e.mesh);
       for (double w : mesh.ownerWeights) // a vertex kept by several ranks counts once
         d.weights.insert(d.weights.end(), f.components, w);

@@ -262,3 +262,25 @@ TEST(Configuration, FindsEveryCouplingSchemeOfAParticipant) {
   EXPECT_EQ(c.findCouplingSchemesOf("Left").size(), 1u);
   EXPECT_TRUE(c.findCouplingSchemesOf("Nobody").empty());
 }
+
+TEST(Configuration, ReadsDirectAccessAsTheDeprecatedNameOfApiAccess) {
+  const Configuration c = parseConfiguration(validConfig("deprecated-direct-access.xml"));
+  EXPECT_TRUE(c.findParticipant("Middle")->receiveMeshes.at(0).apiAccess);
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("deprecated-direct-access.xml:19:"), std::string::npos);
+  EXPECT_NE(c.warnings[0].find("'api-access'"), std::string::npos);
+  EXPECT_TRUE(parseConfiguration(validConfig("chain-of-schemes.xml")).warnings.empty());
+}
+
+TEST(Configuration, ReadsBooleansAsPreciceDoes) {
+  const Configuration c = parseConfiguration(validConfig("multi-coupling.xml")); // control="yes"
+  EXPECT_EQ(c.couplingSchemes.at(0).controller, "Fluid");
+}
+
+TEST(Configuration, WarnsAboutDataWrittenButNeverExchanged) {
+  const Configuration c = parseConfiguration(validConfig("data-written-never-exchanged.xml"));
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("data-written-never-exchanged.xml:23:"), std::string::npos);
+  EXPECT_NE(c.warnings[0].find("'Data-Three'"), std::string::npos);
+  EXPECT_NE(c.warnings[0].find("is never exchanged"), std::string::npos);
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- expect-line: 59 expect: "a field may be exchanged in one coupling scheme only" -->
+<!-- expect-line: 61 expect: "a received field may be exchanged in one coupling scheme only" -->
 <precice-configuration>
   <log enabled="false"/>
   <data:scalar name="Left-Middle"/>
@@ -41,7 +41,7 @@
     <time-window-size value="0.500000"/>
     <exchange data="Left-Middle" mesh="Left-Mesh" from="Left" to="Middle"/>
     <exchange data="Middle-Left" mesh="Left-Mesh" from="Middle" to="Left"/>
-    <exchange data="Middle-Right" mesh="Middle-Mesh" from="Middle" to="Left"/>
+    <exchange data="Left-Middle" mesh="Middle-Mesh" from="Left" to="Middle"/>
   </coupling-scheme:serial-explicit>
   <coupling-scheme:serial-implicit>
     <participants first="Middle" second="Right"/>
@@ -58,5 +58,6 @@
     </acceleration:IQN-ILS>
     <exchange data="Middle-Right" mesh="Middle-Mesh" from="Middle" to="Right"/>
     <exchange data="Right-Middle" mesh="Middle-Mesh" from="Right" to="Middle"/>
+    <exchange data="Left-Middle" mesh="Middle-Mesh" from="Middle" to="Right"/>
   </coupling-scheme:serial-implicit>
 </precice-configuration>

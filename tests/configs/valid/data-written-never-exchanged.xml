@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 23 expect: "data 'Data-Three' written by 'SolverOne' on mesh 'SolverOne-Mesh' is never exchanged" -->
+<!-- Data-Three is written by SolverOne on line 23 but never exchanged: preCICE accepts it, Tether warns. -->
 <precice-configuration>
   <log>
     <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="true" />

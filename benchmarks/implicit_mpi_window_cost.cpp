@@ -24,32 +24,6 @@ namespace {
 
 using namespace tether::benchmarks::window;
 
-/// Raw MPI: per exchange the field each way, plus the convergence flag in implicit iterations.
-double raw(MPI_Comm comm, int peer, bool fluid, int n, int exchanges, bool flag) {
-  std::vector<double> buffer(3 * static_cast<std::size_t>(n), 1.0);
-  const int count = static_cast<int>(buffer.size());
-  int message[3] = {0, 0, 0};
-  Clock::time_point start;
-  for (int w = 0; w <= windows; ++w) {
-    if (w == 1)
-      start = Clock::now();
-    for (int e = 0; e < exchanges; ++e) {
-      if (fluid) {
-        MPI_Send(buffer.data(), count, MPI_DOUBLE, peer, 0, comm);
-        if (flag)
-          MPI_Recv(message, 3, MPI_INT, peer, 1, comm, MPI_STATUS_IGNORE);
-        MPI_Recv(buffer.data(), count, MPI_DOUBLE, peer, 0, comm, MPI_STATUS_IGNORE);
-      } else {
-        MPI_Recv(buffer.data(), count, MPI_DOUBLE, peer, 0, comm, MPI_STATUS_IGNORE);
-        if (flag)
-          MPI_Send(message, 3, MPI_INT, peer, 1, comm);
-        MPI_Send(buffer.data(), count, MPI_DOUBLE, peer, 0, comm);
-      }
-    }
-  }
-  return std::chrono::duration<double>(Clock::now() - start).count() / windows;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -76,8 +50,10 @@ int main(int argc, char** argv) {
   } else {
     comm = tether::benchmarks::rawPortConnection(dir, fluid);
   }
-  const double rawExplicit = raw(comm, peer, fluid, n, 1, false);
-  const double rawImplicit = raw(comm, peer, fluid, n, iterations, true);
+  const double rawExplicit =
+      tether::benchmarks::rawWindows(comm, peer, fluid, n, windows, 1, false);
+  const double rawImplicit =
+      tether::benchmarks::rawWindows(comm, peer, fluid, n, windows, iterations, true);
   if (!mpmd)
     MPI_Comm_disconnect(&comm);
   if (fluid)

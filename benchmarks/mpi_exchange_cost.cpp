@@ -78,25 +78,6 @@ TetherResult coupled(const std::string& config, bool fluid, int n) {
   return r;
 }
 
-// Raw MPI: the same message sizes, one each way per window, blocking Send/Recv.
-double raw(MPI_Comm comm, int peer, bool fluid, int n) {
-  std::vector<double> buffer(3 * static_cast<std::size_t>(n), 1.0);
-  const int count = static_cast<int>(buffer.size());
-  Clock::time_point start;
-  for (int w = 0; w <= windows; ++w) {
-    if (w == 1)
-      start = Clock::now();
-    if (fluid) {
-      MPI_Send(buffer.data(), count, MPI_DOUBLE, peer, 0, comm);
-      MPI_Recv(buffer.data(), count, MPI_DOUBLE, peer, 0, comm, MPI_STATUS_IGNORE);
-    } else {
-      MPI_Recv(buffer.data(), count, MPI_DOUBLE, peer, 0, comm, MPI_STATUS_IGNORE);
-      MPI_Send(buffer.data(), count, MPI_DOUBLE, peer, 0, comm);
-    }
-  }
-  return std::chrono::duration<double>(Clock::now() - start).count() / windows;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -118,10 +99,10 @@ int main(int argc, char** argv) {
   if (mpmd) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    seconds = raw(MPI_COMM_WORLD, 1 - rank, fluid, n);
+    seconds = tether::benchmarks::rawWindows(MPI_COMM_WORLD, 1 - rank, fluid, n, windows, 1, false);
   } else {
     MPI_Comm inter = tether::benchmarks::rawPortConnection(dir, fluid);
-    seconds = raw(inter, 0, fluid, n);
+    seconds = tether::benchmarks::rawWindows(inter, 0, fluid, n, windows, 1, false);
     MPI_Comm_disconnect(&inter);
   }
   if (fluid)

@@ -111,3 +111,32 @@ TEST(PointToPoint, APartnerRankThatDiesEndsEveryRankOfTheSurvivorWithAClearError
   EXPECT_EQ(reports, 2u) << a.output;
   EXPECT_LT(seconds, 30.0);
 }
+
+// geometric-filter="no-filter": every rank keeps the whole received mesh; the values are those of
+// the filtered run, bit for bit (ownership counts each vertex once either way).
+TEST(PointToPoint, NoFilterGivesTheValuesOfTheFilteredRun) {
+  const ExchangeCase c("p2p-no-filter", plainConfig, "m2n:mpi");
+  const std::string serial = valuesByParticipant(runDistributed(c, "", 1, 1, true));
+  std::string xml = readTextFile(c.config);
+  const std::string tag = "<receive-mesh ";
+  ASSERT_NE(xml.find(tag), std::string::npos);
+  xml.replace(xml.find(tag), tag.size(), tag + "geometric-filter=\"no-filter\" ");
+  std::ofstream(c.config) << xml;
+  const std::string parallel = runDistributed(c, "", 2, 2, true);
+  EXPECT_THAT(parallel, HasSubstr("VALUES Solid 1:"));
+  EXPECT_EQ(serial, valuesByParticipant(parallel));
+}
+
+// <profiling synchronize="true"> on 2 + 2 ranks: the rank barriers and the handshakes through
+// the primaries change no value.
+TEST(PointToPoint, SynchronizedProfilingGivesTheSameValues) {
+  const ExchangeCase c("p2p-sync-profiling", plainConfig, "m2n:mpi");
+  const std::string serial = valuesByParticipant(runDistributed(c, "", 1, 1, true));
+  std::string xml = readTextFile(c.config);
+  const std::string root = "<precice-configuration>";
+  ASSERT_NE(xml.find(root), std::string::npos);
+  xml.replace(xml.find(root), root.size(),
+              root + "\n  <profiling mode=\"off\" synchronize=\"on\"/>");
+  std::ofstream(c.config) << xml;
+  EXPECT_EQ(serial, valuesByParticipant(runDistributed(c, "", 2, 2, true)));
+}

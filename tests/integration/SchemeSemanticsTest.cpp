@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -175,4 +178,26 @@ TEST(SchemeSemantics, ParallelImplicitExchangesAfterEachIteration) {
                      {1, 1, 99}, {1, 2, 111}, {2, 1, 112}, {2, 2, 121}, {3, 1, 122}, {3, 2, 131}}));
   EXPECT_EQ(r.b, (std::vector<Read>{
                      {1, 1, 0}, {1, 2, 11}, {2, 1, 12}, {2, 2, 21}, {3, 1, 22}, {3, 2, 31}}));
+}
+
+// <profiling synchronize="true">: the handshakes before every exchange change no value, and
+// their time is recorded on its own.
+TEST(SchemeSemantics, SynchronizedProfilingChangesNoValue) {
+  const auto dir = std::filesystem::temp_directory_path() / "tether-tests" / "sync-profiling";
+  std::filesystem::remove_all(dir);
+  std::string xml = config("serial-implicit", false);
+  const std::string log = "<log enabled=\"false\"/>";
+  xml.replace(xml.find(log), log.size(),
+              log + "\n  <profiling mode=\"all\" synchronize=\"yes\" directory=\"" + dir.string() +
+                  "\"/>");
+  const std::string path = tether::testing::writeConfig("semantics-sync-profiling", xml);
+  Reads synced;
+  tether::testing::runCoupled([&] { synced.a = participate(path, "A", 0.0); },
+                              [&] { synced.b = participate(path, "B", 100.0); });
+  const Reads plain = run("serial-implicit");
+  EXPECT_EQ(synced.a, plain.a);
+  EXPECT_EQ(synced.b, plain.b);
+  std::stringstream profile;
+  profile << std::ifstream(dir / "tether-profiling" / "A-0-1.json").rdbuf();
+  EXPECT_NE(profile.str().find("m2n.send.interSync"), std::string::npos) << profile.str();
 }

@@ -228,7 +228,7 @@ ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r,
   return p;
 }
 
-M2NConfig parseM2N(const xmlNode* node, NodeReader& r) {
+M2NConfig parseM2N(const xmlNode* node, NodeReader& r, std::vector<std::string>& warnings) {
   M2NConfig m;
   const std::string name = qualifiedName(node);
   m.type = name == "m2n:mpi"                  ? M2NType::Mpi
@@ -241,6 +241,13 @@ M2NConfig parseM2N(const xmlNode* node, NodeReader& r) {
   m.port = r.integer(node, "port", m.port);
   m.enforceGatherScatter = r.boolean(node, "enforce-gather-scatter", false);
   m.useTwoLevelInitialization = r.boolean(node, "use-two-level-initialization", false);
+  // preCICE's way of setting up many rank-pair connections faster; Tether's set-up (the receiving
+  // primary partitions, then the pairs connect) gives the same connections without it.
+  if (m.useTwoLevelInitialization)
+    warnings.push_back(r.where(node).file + ":" + std::to_string(r.where(node).line) + ": <" +
+                       qualifiedName(node) +
+                       "> attribute 'use-two-level-initialization': has no effect in Tether, "
+                       "whose connection set-up needs no second level (the same connections)");
   m.where = r.where(node);
   return m;
 }
@@ -271,7 +278,7 @@ Configuration buildConfiguration(const xmlNode* root, const std::string& file,
     } else if (name == "participant") {
       config.participants.push_back(parseParticipant(child, r, config.warnings));
     } else if (name.rfind("m2n:", 0) == 0) {
-      config.m2ns.push_back(parseM2N(child, r));
+      config.m2ns.push_back(parseM2N(child, r, config.warnings));
     } else if (name.rfind("coupling-scheme:", 0) == 0) {
       config.couplingSchemes.push_back(parseCouplingScheme(child, r));
     }

@@ -32,6 +32,9 @@ public:
   /// the scheme on its part and `ranks` adds convergence norms and acceleration inner products
   /// over them. Before initialize(); `ranks` must outlive the scheme.
   void setRankSum(utils::RankSum* ranks) { ranks_ = ranks; }
+  /// <profiling synchronize="true">: before the data of an exchange, the two sides shake hands
+  /// (preCICE's inter-participant synchronization), so the timed exchange holds no waiting.
+  void setSynchronizedExchanges(bool on) { synchronized_ = on; }
 
   /// The participants this one exchanges with in this scheme, in configuration order.
   std::vector<std::string> peers() const;
@@ -83,6 +86,8 @@ private:
   void receiveInitialFields(Peer& peer);
   void sendConvergence(Peer& peer, bool converged);
   bool receiveConvergence(Peer& peer);
+  /// The handshake of setSynchronizedExchanges: sender ack → ← ack → receiver.
+  void handshake(Peer& peer, bool sender);
   void sendAll();
   void receiveAll(bool lagged);
   void initializeMeasuresAndAcceleration();
@@ -104,6 +109,7 @@ private:
   TimeWindows windows_;
   std::vector<Peer> peers_;
   utils::RankSum* ranks_ = nullptr;
+  bool synchronized_ = false;
   std::vector<ConvergenceMeasure> measures_;
   std::vector<acceleration::InnerProducts> measureProducts_; // one per measure
   acceleration::InnerProducts accelerationProducts_;

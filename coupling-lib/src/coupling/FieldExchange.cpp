@@ -23,7 +23,23 @@ void sendSamples(m2n::Channel& channel, const CouplingData& field, int firstSamp
 }
 } // namespace
 
+void CouplingScheme::handshake(Peer& peer, bool sender) {
+  auto scope = profiler_.scope(sender ? "m2n.send.interSync" : "m2n.receive.interSync");
+  const int ack[1] = {1};
+  if (sender) {
+    peer.channel->send(std::span<const int>(ack));
+    peer.channel->receiveInts();
+    peer.channel->send(std::span<const int>(ack));
+  } else {
+    peer.channel->receiveInts();
+    peer.channel->send(std::span<const int>(ack));
+    peer.channel->receiveInts();
+  }
+}
+
 void CouplingScheme::sendFields(Peer& peer) {
+  if (synchronized_ && !peer.sends.empty())
+    handshake(peer, true);
   auto scope = profiler_.scope("m2n.send");
   for (auto& field : peer.sends) {
     const Waveform& w = *field.waveform;
@@ -34,6 +50,8 @@ void CouplingScheme::sendFields(Peer& peer) {
 }
 
 void CouplingScheme::receiveFields(Peer& peer, bool lagged) {
+  if (synchronized_ && !peer.receives.empty())
+    handshake(peer, false);
   auto scope = profiler_.scope("m2n.receive");
   m2n::Channel& channel = *peer.channel;
   for (auto& field : peer.receives) {

@@ -122,6 +122,13 @@ ParticipantImpl::~ParticipantImpl() {
   }
 }
 
+void ParticipantImpl::synchronizeRanks() {
+  // <profiling synchronize="true">, preCICE's intra-participant synchronization: the ranks meet
+  // before a timed call, so its time holds no rank's waiting for another.
+  if (config_.profiling.synchronize && distribution_.distributed())
+    MPI_Barrier(distribution_.comm());
+}
+
 void ParticipantImpl::requireState(State expected, const char* method) const {
   if (state_ == expected)
     return;
@@ -132,6 +139,7 @@ void ParticipantImpl::requireState(State expected, const char* method) const {
 
 void ParticipantImpl::initialize() {
   requireState(State::Constructed, "initialize()");
+  synchronizeRanks();
   auto scope = profiler_.scope("initialize", true);
   // One scheme per configuration; a multi scheme's controller has one link per other member.
   for (std::size_t i = 0; i < links_.size(); ++i) {
@@ -140,6 +148,8 @@ void ParticipantImpl::initialize() {
           std::make_unique<coupling::CouplingScheme>(*links_[i].config, name_, logger_, profiler_));
     links_[i].scheme = schemeStates_.back().get();
   }
+  for (auto& scheme : schemeStates_)
+    scheme->setSynchronizedExchanges(config_.profiling.synchronize);
   pointToPoint_ = usesPointToPoint();
   if (pointToPoint_)
     mode_ = std::make_unique<PointToPointMode>(*this);
@@ -224,6 +234,7 @@ void ParticipantImpl::advance(double dt) {
                 std::to_string(allowed) +
                 " of the current time window; call "
                 "getMaxTimeStepSize() and limit the solver's step to it");
+  synchronizeRanks();
   auto scope = profiler_.scope("advance", true);
   mode_->advance(dt);
 }

@@ -133,6 +133,7 @@ private:
   DataContext& field(MeshState& mesh, std::string_view data, const char* method);
   const DataContext& field(const MeshState& mesh, std::string_view data, const char* method) const;
   void requireState(State expected, const char* method) const;
+  void synchronizeRanks();
   bool sendsInitialData() const;
   void checkIds(const MeshState& mesh, std::span<const int> ids, const char* method) const;
   std::vector<int> accessibleVertices(const MeshState& mesh) const;

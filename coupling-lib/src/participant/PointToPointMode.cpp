@@ -185,6 +185,11 @@ std::vector<double> PointToPointMode::receivedMeshNeeds(const MeshState& state) 
     needs.wanted.push_back(partition::enlarged(box, state.received->safetyFactor));
     needs.core.push_back(box);
   }
+  // geometric-filter="no-filter": every rank keeps the whole mesh (ownership still follows the
+  // core boxes, so each vertex counts once); the two filtering places preCICE distinguishes
+  // give the same parts here, where the receiving primary partitions.
+  if (state.received->geometricFilter == "no-filter")
+    needs.wanted.assign(1, everything);
   return needs.encode();
 }
 

@@ -40,6 +40,7 @@ TEST(Export, VtuCsvAndWatchPointFilesHoldTheWindowData) {
     <export:vtu directory=")" + (dir / "vtu").string() + R"("/>
     <export:csv directory=")" + (dir / "csv").string() + R"(" every-n-time-windows="2"/>
     <export:vtk directory=")" + (dir / "vtk").string() + R"("/>
+    <export:vtp directory=")" + (dir / "vtp").string() + R"("/>
     <watch-point name="tip" mesh="A-Mesh" coordinate="0.9;0.1"/>
   </participant>
   <participant name="B">
@@ -101,6 +102,13 @@ TEST(Export, VtuCsvAndWatchPointFilesHoldTheWindowData) {
   EXPECT_THAT(csv, HasSubstr("x;y;Force:0;Force:1;Pressure"));
   EXPECT_THAT(csv, HasSubstr("1;0;4;0;7")); // vertex 1: force 2*2, pressure 7 (lagged)
   EXPECT_THAT(slurp(dir / "vtk" / "A-A-Mesh.dt1.vtk"), HasSubstr("CELL_TYPES 1\n5"));
+  const std::string vtp = slurp(dir / "vtp" / "A-A-Mesh.dt2.vtp");
+  EXPECT_THAT(vtp, HasSubstr("<VTKFile type=\"PolyData\""));
+  EXPECT_THAT(vtp, HasSubstr("NumberOfPoints=\"3\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
+                             "NumberOfStrips=\"0\" NumberOfPolys=\"1\""));
+  EXPECT_THAT(vtp, HasSubstr("<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" "
+                             "format=\"ascii\">\n0 1 2 \n"));
+  EXPECT_THAT(vtp, HasSubstr("6 0 0")); // vertex 2's force in window 2, padded to 3D
   const std::string watch = slurp(dir / "A-watchpoint-tip.log");
   EXPECT_THAT(watch, HasSubstr("Time  Force0  Force1  Pressure"));
   EXPECT_THAT(watch, HasSubstr("0.5  2  0  7")); // nearest vertex (1,0), window 1

@@ -37,10 +37,6 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
            "and node-to-element"};
     return true;
   }
-  if (name == "export:vtp") {
-    out = {"export format 'vtp' is not supported yet", "use export:vtu, export:vtk or export:csv"};
-    return true;
-  }
   if (startsWith(name, "action:")) {
     out = {"data actions (<" + name + ">) are not supported yet",
            "apply the operation in the solver instead"};

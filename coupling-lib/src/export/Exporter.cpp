@@ -68,6 +68,8 @@ void Exporter::write(int window, int iteration, double time, bool windowComplete
         writeVtu(stem + ".vtu", view);
       else if (e.type == "vtk")
         writeVtk(stem + ".vtk", view);
+      else if (e.type == "vtp")
+        writeVtp(stem + ".vtp", view);
       else
         writeCsv(stem + ".csv", view);
     }
@@ -117,6 +119,59 @@ void Exporter::writeVtu(const std::string& path, const MeshView& view) const {
     out << "</DataArray>\n";
   }
   out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+namespace {
+// One PolyData cell section (<Verts>, <Lines>, <Polys>): connectivity and running offsets.
+void writeCellSection(std::ostream& out, const char* tag,
+                      const std::vector<std::pair<const std::vector<int>*, int>>& blocks) {
+  std::size_t count = 0;
+  for (const auto& block : blocks)
+    count += block.first->size();
+  if (count == 0)
+    return; // a section without cells is left out, as VTK writes it
+  out << '<' << tag << ">\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const auto& [ids, perCell] : blocks)
+    for (int id : *ids)
+      out << id << ' ';
+  out << "\n</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+  int offset = 0;
+  for (const auto& [ids, perCell] : blocks)
+    for (std::size_t i = 0; i < ids->size(); i += perCell)
+      out << (offset += perCell) << ' ';
+  out << "\n</DataArray>\n</" << tag << ">\n";
+}
+} // namespace
+
+void Exporter::writeVtp(const std::string& path, const MeshView& view) const {
+  const mesh::Mesh& m = *view.mesh;
+  std::ofstream out = openFile(path);
+  // Without edges or faces every point is a vertex cell, so the points are visible.
+  std::vector<int> points;
+  if (m.edges().empty() && m.triangles().empty() && m.quads().empty())
+    for (int v = 0; v < m.vertexCount(); ++v)
+      points.push_back(v);
+  const std::size_t polys = m.triangles().size() / 3 + m.quads().size() / 4;
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\">\n<PolyData>\n"
+      << "<Piece NumberOfPoints=\"" << m.vertexCount() << "\" NumberOfVerts=\"" << points.size()
+      << "\" NumberOfLines=\"" << m.edges().size() / 2 << "\" NumberOfStrips=\"0\" NumberOfPolys=\""
+      << polys << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+      << "format=\"ascii\">\n";
+  for (int v = 0; v < m.vertexCount(); ++v)
+    writePoint(out, m, v);
+  out << "</DataArray>\n</Points>\n";
+  writeCellSection(out, "Verts", {{&points, 1}});
+  writeCellSection(out, "Lines", {{&m.edges(), 2}});
+  writeCellSection(out, "Polys", {{&m.triangles(), 3}, {&m.quads(), 4}});
+  out << "<PointData>\n";
+  for (const auto& f : view.fields) {
+    out << "<DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\""
+        << (f.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n";
+    for (int v = 0; v < m.vertexCount(); ++v)
+      writeValues(out, f, v);
+    out << "</DataArray>\n";
+  }
+  out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 
 void Exporter::writeVtk(const std::string& path, const MeshView& view) const {

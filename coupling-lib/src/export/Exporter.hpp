@@ -39,6 +39,9 @@ public:
 private:
   void writeVtu(const std::string& path, const MeshView& mesh) const;
   void writeVtk(const std::string& path, const MeshView& mesh) const;
+  /// VTK XML polygonal data: vertices, edges as lines, triangles and quads as polygons
+  /// (tetrahedra have no place in PolyData; export:vtu shows them).
+  void writeVtp(const std::string& path, const MeshView& mesh) const;
   void writeCsv(const std::string& path, const MeshView& mesh) const;
   void writeWatchPoints(double time, const std::vector<MeshView>& meshes);
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 25 expect: "export format 'vtp' is not supported yet" -->
+<!-- export:vtp (VTK polygonal data), refused before 2026-12-22, now written like export:vtu. -->
 <precice-configuration>
   <log>
     <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="true" />

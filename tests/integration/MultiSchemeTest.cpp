@@ -231,42 +231,34 @@ TEST(MultiScheme, AFieldSentToTwoPartnersReachesBoth) {
   EXPECT_EQ(c, (std::vector<double>{0, 0, 10, 10, 20, 20}));
 }
 
-TEST(MultiScheme, ADeadSolidEndsTheMultiScheme) {
-  const net::Network n = net::multiStar();
-  const std::string path =
-      tether::testing::writeConfig("multi-scheme-multi-dead", net::config(n, "m2n:sockets", "."));
-  std::string errors[3];
+// Every participant's error when `victim` fails on purpose in `window` (in-process).
+std::vector<std::string> errorsWhenOneFails(const net::Network& n, const std::string& name,
+                                            const std::string& victim, int window) {
+  const std::string path = tether::testing::writeConfig(name, net::config(n, "m2n:sockets", "."));
+  std::vector<std::string> errors(n.participants.size());
   std::vector<std::function<void()>> bodies;
-  for (int i = 0; i < 3; ++i)
+  for (std::size_t i = 0; i < n.participants.size(); ++i)
     bodies.push_back([&, i] {
       try {
-        net::participate(n, n.participants[i], path, n.participants[i] == "Solid2" ? 2 : 0);
+        net::participate(n, n.participants[i], path, n.participants[i] == victim ? window : 0);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
     });
   tether::testing::runCoupledAll(bodies, 60.0);
+  return errors;
+}
+
+TEST(MultiScheme, ADeadSolidEndsTheMultiScheme) {
+  const auto errors = errorsWhenOneFails(net::multiStar(), "multi-scheme-multi-dead", "Solid2", 2);
   EXPECT_NE(errors[2].find("fails on purpose"), std::string::npos) << errors[2];
   EXPECT_NE(errors[0].find("'Solid2'"), std::string::npos) << errors[0];
   EXPECT_NE(errors[1].find("'Fluid'"), std::string::npos) << errors[1];
 }
 
 TEST(MultiScheme, ADeadEndOfTheChainEndsTheOtherTwo) {
-  const net::Network n = net::chain();
-  const std::string path =
-      tether::testing::writeConfig("multi-scheme-dead", net::config(n, "m2n:sockets", "."));
-  std::string errors[3];
-  std::vector<std::function<void()>> bodies;
-  for (int i = 0; i < 3; ++i)
-    bodies.push_back([&, i] {
-      try {
-        net::participate(n, n.participants[i], path, n.participants[i] == "Right" ? 3 : 0);
-      } catch (const std::exception& e) {
-        errors[i] = e.what();
-      }
-    });
   const auto begin = std::chrono::steady_clock::now();
-  tether::testing::runCoupledAll(bodies, 60.0);
+  const auto errors = errorsWhenOneFails(net::chain(), "multi-scheme-dead", "Right", 3);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   EXPECT_LT(seconds, 10.0) << "the survivors waited for a timeout instead of seeing the failure";

@@ -112,31 +112,33 @@ TEST(PointToPoint, APartnerRankThatDiesEndsEveryRankOfTheSurvivorWithAClearError
   EXPECT_LT(seconds, 30.0);
 }
 
-// geometric-filter="no-filter": every rank keeps the whole received mesh; the values are those of
-// the filtered run, bit for bit (ownership counts each vertex once either way).
-TEST(PointToPoint, NoFilterGivesTheValuesOfTheFilteredRun) {
-  const ExchangeCase c("p2p-no-filter", plainConfig, "m2n:mpi");
+namespace {
+// The plain problem's 1 + 1 values against its 2 + 2 run once `text` is inserted right after the
+// first `anchor` of the configuration.
+void expectTwoPlusTwoAsOnePlusOneWith(const std::string& name, const std::string& anchor,
+                                      const std::string& text) {
+  const ExchangeCase c(name, plainConfig, "m2n:mpi");
   const std::string serial = valuesByParticipant(runDistributed(c, "", 1, 1, true));
   std::string xml = readTextFile(c.config);
-  const std::string tag = "<receive-mesh ";
-  ASSERT_NE(xml.find(tag), std::string::npos);
-  xml.replace(xml.find(tag), tag.size(), tag + "geometric-filter=\"no-filter\" ");
+  ASSERT_NE(xml.find(anchor), std::string::npos) << anchor;
+  xml.insert(xml.find(anchor) + anchor.size(), text);
   std::ofstream(c.config) << xml;
   const std::string parallel = runDistributed(c, "", 2, 2, true);
   EXPECT_THAT(parallel, HasSubstr("VALUES Solid 1:"));
   EXPECT_EQ(serial, valuesByParticipant(parallel));
 }
+} // namespace
+
+// geometric-filter="no-filter": every rank keeps the whole received mesh; the values are those of
+// the filtered run, bit for bit (ownership counts each vertex once either way).
+TEST(PointToPoint, NoFilterGivesTheValuesOfTheFilteredRun) {
+  expectTwoPlusTwoAsOnePlusOneWith("p2p-no-filter", "<receive-mesh ",
+                                   "geometric-filter=\"no-filter\" ");
+}
 
 // <profiling synchronize="true"> on 2 + 2 ranks: the rank barriers and the handshakes through
 // the primaries change no value.
 TEST(PointToPoint, SynchronizedProfilingGivesTheSameValues) {
-  const ExchangeCase c("p2p-sync-profiling", plainConfig, "m2n:mpi");
-  const std::string serial = valuesByParticipant(runDistributed(c, "", 1, 1, true));
-  std::string xml = readTextFile(c.config);
-  const std::string root = "<precice-configuration>";
-  ASSERT_NE(xml.find(root), std::string::npos);
-  xml.replace(xml.find(root), root.size(),
-              root + "\n  <profiling mode=\"off\" synchronize=\"on\"/>");
-  std::ofstream(c.config) << xml;
-  EXPECT_EQ(serial, valuesByParticipant(runDistributed(c, "", 2, 2, true)));
+  expectTwoPlusTwoAsOnePlusOneWith("p2p-sync-profiling", "<precice-configuration>",
+                                   "\n  <profiling mode=\"off\" synchronize=\"on\"/>");
 }

@@ -255,7 +255,7 @@ struct Configuration {
   std::vector<ParticipantConfig> participants;
   std::vector<M2NConfig> m2ns;
   std::vector<CouplingSchemeConfig> couplingSchemes;
-  /// Accepted but deprecated spellings, "file:line: <element> ...: what to write instead";
+  /// What preCICE accepts but is deprecated or likely a slip, as "file:line: <element> ...";
   /// the participant logs them, `tether validate` prints them.
   std::vector<std::string> warnings;
 

@@ -180,8 +180,7 @@ WatchPointConfig parseWatchPoint(const xmlNode* node, NodeReader& r) {
   return w;
 }
 
-ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r,
-                                   std::vector<std::string>& warnings) {
+ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r) {
   ParticipantConfig p;
   p.name = r.text(node, "name");
   p.where = r.where(node);
@@ -200,9 +199,8 @@ ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r,
         m.apiAccess = r.text(child, "api-access", "") != ""
                           ? m.apiAccess
                           : r.boolean(child, "direct-access", false);
-        warnings.push_back(r.where(child).file + ":" + std::to_string(r.where(child).line) +
-                           ": <receive-mesh> attribute 'direct-access' is deprecated; it is "
-                           "called 'api-access' since preCICE v3.2");
+        r.diagnostics().warn(r.where(child), "receive-mesh", "direct-access", "is deprecated",
+                             "it is called 'api-access' since preCICE v3.2");
       }
       m.safetyFactor = r.number(child, "safety-factor", m.safetyFactor);
       m.geometricFilter = r.text(child, "geometric-filter", m.geometricFilter);
@@ -228,7 +226,7 @@ ParticipantConfig parseParticipant(const xmlNode* node, NodeReader& r,
   return p;
 }
 
-M2NConfig parseM2N(const xmlNode* node, NodeReader& r, std::vector<std::string>& warnings) {
+M2NConfig parseM2N(const xmlNode* node, NodeReader& r) {
   M2NConfig m;
   const std::string name = qualifiedName(node);
   m.type = name == "m2n:mpi"                  ? M2NType::Mpi
@@ -244,10 +242,9 @@ M2NConfig parseM2N(const xmlNode* node, NodeReader& r, std::vector<std::string>&
   // preCICE's way of setting up many rank-pair connections faster; Tether's set-up (the receiving
   // primary partitions, then the pairs connect) gives the same connections without it.
   if (m.useTwoLevelInitialization)
-    warnings.push_back(r.where(node).file + ":" + std::to_string(r.where(node).line) + ": <" +
-                       qualifiedName(node) +
-                       "> attribute 'use-two-level-initialization': has no effect in Tether, "
-                       "whose connection set-up needs no second level (the same connections)");
+    r.diagnostics().warn(r.where(node), qualifiedName(node), "use-two-level-initialization",
+                         "has no effect in Tether",
+                         "its connection set-up makes the same connections without it");
   m.where = r.where(node);
   return m;
 }
@@ -276,9 +273,9 @@ Configuration buildConfiguration(const xmlNode* root, const std::string& file,
     } else if (name == "mesh") {
       config.meshes.push_back(parseMesh(child, r));
     } else if (name == "participant") {
-      config.participants.push_back(parseParticipant(child, r, config.warnings));
+      config.participants.push_back(parseParticipant(child, r));
     } else if (name.rfind("m2n:", 0) == 0) {
-      config.m2ns.push_back(parseM2N(child, r, config.warnings));
+      config.m2ns.push_back(parseM2N(child, r));
     } else if (name.rfind("coupling-scheme:", 0) == 0) {
       config.couplingSchemes.push_back(parseCouplingScheme(child, r));
     }

@@ -24,13 +24,6 @@ CouplingScheme::CouplingScheme(const config::CouplingSchemeConfig& config,
     throw Error("internal: '" + local_ + "' is not part of its coupling scheme");
 }
 
-std::vector<std::string> CouplingScheme::peers() const {
-  std::vector<std::string> names;
-  for (const Peer& p : peers_)
-    names.push_back(p.name);
-  return names;
-}
-
 void CouplingScheme::addData(CouplingData data, bool sends, const std::string& peer) {
   for (Peer& p : peers_)
     if (p.name == peer) {
@@ -53,14 +46,6 @@ template <class F> void CouplingScheme::forEachData(F&& f) {
         f(d);
 }
 
-bool CouplingScheme::sendsInitialData() const {
-  for (const Peer& p : peers_)
-    for (const CouplingData& d : p.sends)
-      if (d.initialize)
-        return true;
-  return false;
-}
-
 CouplingData* CouplingScheme::find(const std::string& data, const std::string& mesh) {
   CouplingData* found = nullptr;
   forEachData([&](CouplingData& d) {
@@ -68,11 +53,6 @@ CouplingData* CouplingScheme::find(const std::string& data, const std::string& m
       found = &d;
   });
   return found;
-}
-
-void CouplingScheme::sendAll() {
-  for (Peer& p : peers_)
-    sendFields(p);
 }
 
 void CouplingScheme::receiveAll(bool lagged) {

@@ -36,8 +36,6 @@ public:
   /// (preCICE's inter-participant synchronization), so the timed exchange holds no waiting.
   void setSynchronizedExchanges(bool on) { synchronized_ = on; }
 
-  /// The participants this one exchanges with in this scheme, in configuration order.
-  std::vector<std::string> peers() const;
   /// Registers a field this participant sends to (`sends`) or receives from `peer`. Before
   /// initialize().
   void addData(CouplingData data, bool sends, const std::string& peer);
@@ -46,8 +44,6 @@ public:
 
   /// First participant of a two-participant scheme, or a non-controller of a multi scheme.
   bool isFirst() const { return isFirst_; }
-  /// True if some sent field has initialize="true": the solver must write it before initialize().
-  bool sendsInitialData() const;
 
   /// Exchanges initial data and, for the second participant of a serial scheme, receives the
   /// first window's data. The start samples of sent fields must hold the initial values.
@@ -88,7 +84,6 @@ private:
   bool receiveConvergence(Peer& peer);
   /// The handshake of setSynchronizedExchanges: sender ack → ← ack → receiver.
   void handshake(Peer& peer, bool sender);
-  void sendAll();
   void receiveAll(bool lagged);
   void initializeMeasuresAndAcceleration();
   Peer& only() { return peers_.front(); } // two-participant schemes and non-controllers

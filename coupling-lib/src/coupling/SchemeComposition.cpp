@@ -12,47 +12,42 @@ void SchemeComposition::add(CouplingScheme& scheme) {
       throw Error("internal: two implicit coupling schemes in one participant");
     implicit_ = &scheme;
   }
-  members_.push_back({&scheme});
-}
-
-bool SchemeComposition::sendsInitialData() const {
-  return std::any_of(members_.begin(), members_.end(),
-                     [](const Member& m) { return m.scheme->sendsInitialData(); });
+  members_.push_back(&scheme);
 }
 
 void SchemeComposition::initialize() {
-  for (Member& m : members_)
-    m.scheme->initialize();
+  for (CouplingScheme* m : members_)
+    m->initialize();
 }
 
 void SchemeComposition::clearStepFlags() {
-  for (Member& m : members_)
-    m.scheme->clearStepFlags();
+  for (CouplingScheme* m : members_)
+    m->clearStepFlags();
 }
 
 void SchemeComposition::addStep(double dt) {
-  for (Member& m : members_)
-    m.scheme->addStep(dt);
+  for (CouplingScheme* m : members_)
+    m->addStep(dt);
 }
 
 void SchemeComposition::completeWindow() {
   if (implicit_) {
     implicit_->completeWindow();
     if (implicit_->requiresReadingCheckpoint()) {
-      for (Member& m : members_)
-        if (m.scheme != implicit_)
-          m.scheme->holdWindow();
+      for (CouplingScheme* m : members_)
+        if (m != implicit_)
+          m->holdWindow();
       return;
     }
   }
-  for (Member& m : members_)
-    if (m.scheme != implicit_)
-      m.scheme->completeWindow();
+  for (CouplingScheme* m : members_)
+    if (m != implicit_)
+      m->completeWindow();
 }
 
 bool SchemeComposition::isTimeWindowComplete() const {
   return std::all_of(members_.begin(), members_.end(),
-                     [](const Member& m) { return m.scheme->isTimeWindowComplete(); });
+                     [](const CouplingScheme* m) { return m->isTimeWindowComplete(); });
 }
 
 } // namespace tether::coupling

@@ -16,9 +16,7 @@ class SchemeComposition {
 public:
   /// Adds a scheme (configuration order), its channels set; it outlives the composition's use.
   void add(CouplingScheme& scheme);
-  bool empty() const { return members_.empty(); }
 
-  bool sendsInitialData() const;
   /// Each scheme's initialize, in configuration order.
   void initialize();
   void clearStepFlags();
@@ -38,12 +36,9 @@ public:
   }
 
 private:
-  struct Member {
-    CouplingScheme* scheme;
-  };
-  const CouplingScheme& lead() const { return implicit_ ? *implicit_ : *members_.front().scheme; }
+  const CouplingScheme& lead() const { return implicit_ ? *implicit_ : *members_.front(); }
 
-  std::vector<Member> members_;
+  std::vector<CouplingScheme*> members_;
   CouplingScheme* implicit_ = nullptr;
 };
 

@@ -44,6 +44,17 @@ void writeValues(std::ostream& out, const FieldView& f, int v) {
         << (k + 1 < shown ? ' ' : '\n');
 }
 
+// The <PointData> arrays of the VTK XML formats (vtu, vtp).
+void writePointData(std::ostream& out, const MeshView& view) {
+  for (const auto& f : view.fields) {
+    out << "<DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\""
+        << (f.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n";
+    for (int v = 0; v < view.mesh->vertexCount(); ++v)
+      writeValues(out, f, v);
+    out << "</DataArray>\n";
+  }
+}
+
 } // namespace
 
 Exporter::Exporter(std::string participant, const config::ParticipantConfig& config)
@@ -111,13 +122,7 @@ void Exporter::writeVtu(const std::string& path, const MeshView& view) const {
   for (int t : types)
     out << t << ' ';
   out << "\n</DataArray>\n</Cells>\n<PointData>\n";
-  for (const auto& f : view.fields) {
-    out << "<DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\""
-        << (f.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n";
-    for (int v = 0; v < m.vertexCount(); ++v)
-      writeValues(out, f, v);
-    out << "</DataArray>\n";
-  }
+  writePointData(out, view);
   out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
@@ -164,13 +169,7 @@ void Exporter::writeVtp(const std::string& path, const MeshView& view) const {
   writeCellSection(out, "Lines", {{&m.edges(), 2}});
   writeCellSection(out, "Polys", {{&m.triangles(), 3}, {&m.quads(), 4}});
   out << "<PointData>\n";
-  for (const auto& f : view.fields) {
-    out << "<DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\""
-        << (f.components == 1 ? 1 : 3) << "\" format=\"ascii\">\n";
-    for (int v = 0; v < m.vertexCount(); ++v)
-      writeValues(out, f, v);
-    out << "</DataArray>\n";
-  }
+  writePointData(out, view);
   out << "</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 

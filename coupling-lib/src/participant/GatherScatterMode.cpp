@@ -24,15 +24,7 @@ void GatherScatterMode::initialize() {
   p_.onPrimary([&] {
     p_.computeMappings();
     p_.registerCouplingData();
-    if (p_.schemes_.sendsInitialData()) {
-      if (!p_.initialDataQueried_)
-        p_.logger_.warning("participant", "the configuration initializes data sent by '" +
-                                              p_.name_ +
-                                              "', but requiresInitialData() was never called");
-      p_.pushWrittenData(std::nullopt);
-    }
-    p_.schemes_.initialize();
-    p_.pullReadData();
+    p_.startSchemes();
   });
   shareStatusAndReadData();
 }
@@ -48,11 +40,7 @@ void GatherScatterMode::advance(double dt) {
     }
     return;
   }
-  p_.schemes_.clearStepFlags();
-  p_.schemes_.addStep(dt);
-  const auto& windows = p_.schemes_.windows();
-  p_.pushWrittenData(windows.normalized(windows.elapsed()));
-  if (!p_.schemes_.windowEndReached())
+  if (!p_.stepSchemes(dt))
     return;
   p_.onPrimary([&] { p_.completeWindowHere(); });
   shareStatusAndReadData();

@@ -262,6 +262,25 @@ const coupling::TimeWindows& ParticipantImpl::windows() const {
   return mode_->windows();
 }
 
+void ParticipantImpl::startSchemes() {
+  if (sendsInitialData()) {
+    if (!initialDataQueried_ && distribution_.isPrimary())
+      logger_.warning("participant", "the configuration initializes data sent by '" + name_ +
+                                         "', but requiresInitialData() was never called");
+    pushWrittenData(std::nullopt);
+  }
+  schemes_.initialize();
+  pullReadData();
+}
+
+bool ParticipantImpl::stepSchemes(double dt) {
+  schemes_.clearStepFlags();
+  schemes_.addStep(dt);
+  const auto& windows = schemes_.windows();
+  pushWrittenData(windows.normalized(windows.elapsed()));
+  return schemes_.windowEndReached();
+}
+
 void ParticipantImpl::completeWindowHere() {
   const auto& windows = schemes_.windows();
   const int window = windows.window(), iteration = schemes_.iteration();

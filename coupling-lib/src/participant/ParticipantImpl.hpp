@@ -154,6 +154,12 @@ private:
   void connect();
   void connect(SchemeLink& link);
   void connectPrimary(SchemeLink& link);
+  /// The initial data pushed, the schemes' initialize, the first read data mapped — where the
+  /// schemes run (the primary, or every rank in point-to-point mode).
+  void startSchemes();
+  /// A solver step where the schemes run: step flags cleared, dt added, the written data pushed
+  /// as a sample. True at a window end.
+  bool stepSchemes(double dt);
   /// Runs the scheme's window end, maps the received data and exports — on the primary, or on
   /// every rank in point-to-point mode.
   void completeWindowHere();

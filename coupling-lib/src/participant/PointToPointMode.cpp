@@ -125,22 +125,12 @@ void PointToPointMode::initialize() {
   }
   if (p_.distribution_.distributed())
     p_.exporter_->setPiece(p_.distribution_.rank());
-  if (p_.schemes_.sendsInitialData()) {
-    if (!p_.initialDataQueried_ && p_.distribution_.isPrimary())
-      p_.logger_.warning("participant", "the configuration initializes data sent by '" + p_.name_ +
-                                            "', but requiresInitialData() was never called");
-    p_.pushWrittenData(std::nullopt);
-  }
-  p_.schemes_.initialize();
-  p_.pullReadData();
+  p_.startSchemes();
 }
 
 void PointToPointMode::advance(double dt) {
   checkSameStep(dt);
-  p_.schemes_.clearStepFlags();
-  p_.schemes_.addStep(dt);
-  p_.pushWrittenData(p_.schemes_.windows().normalized(p_.schemes_.windows().elapsed()));
-  if (p_.schemes_.windowEndReached())
+  if (p_.stepSchemes(dt))
     p_.completeWindowHere();
 }
 

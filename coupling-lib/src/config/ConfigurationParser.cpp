@@ -39,12 +39,6 @@ DataConfig parseData(const xmlNode* node, NodeReader& r) {
   d.isVector = qualifiedName(node) == "data:vector";
   d.waveformDegree = r.integer(node, "waveform-degree", 1);
   d.where = r.where(node);
-  // preCICE allows degrees 0 to 3 (https://precice.org/couple-your-code-waveform.html); Tether
-  // interpolates linearly only.
-  if (d.waveformDegree != 1)
-    r.notSupported(node, "waveform-degree",
-                   "waveform-degree=\"" + std::to_string(d.waveformDegree) + "\"",
-                   "Tether implements linear waveforms only; use waveform-degree=\"1\"");
   return d;
 }
 

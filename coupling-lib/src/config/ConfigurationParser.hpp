@@ -7,7 +7,7 @@
 namespace tether::config {
 
 /// `root` must have passed validateAgainstSchema. Reports values the schema accepts but Tether
-/// does not implement (e.g. waveform-degree="2") and repeated singleton elements.
+/// does not implement (e.g. IQN-IMVJ) and repeated singleton elements.
 Configuration buildConfiguration(const xmlNode* root, const std::string& file,
                                  Diagnostics& diagnostics);
 

@@ -208,6 +208,21 @@ void checkExchange(CheckContext& c, const CouplingSchemeConfig& s, const Exchang
                          "mesh " + quoted(e.mesh) + " does not use data " + quoted(e.data),
                          "add <use-data name=\"" + e.data + "\"/> to <mesh name=\"" + e.mesh +
                              "\">");
+  // preCICE's rule: a constant waveform has no use for substeps, a spline needs them.
+  const DataConfig& data = *c.config.findData(e.data);
+  const std::string degree = "waveform-degree=\"" + std::to_string(data.waveformDegree) + "\"";
+  if (data.waveformDegree == 0 && e.substeps)
+    c.diagnostics.report(e.where, "exchange", "substeps",
+                         "data " + quoted(e.data) + " has " + degree +
+                             " (constant in time), so its substeps would never be used",
+                         "set substeps=\"false\", or a waveform-degree of 1 or more to "
+                         "interpolate between substeps");
+  if (data.waveformDegree >= 2 && !e.substeps)
+    c.diagnostics.report(e.where, "exchange", "substeps",
+                         "data " + quoted(e.data) + " has " + degree +
+                             ", which interpolates through the substeps, but they are not sent",
+                         "set substeps=\"true\", or waveform-degree=\"1\" to interpolate "
+                         "linearly between the window's ends");
 }
 
 bool isExchanged(const CouplingSchemeConfig& s, const std::string& data, const std::string& mesh) {

@@ -109,12 +109,15 @@ CouplingSchemeConfig parseCouplingScheme(const xmlNode* node, NodeReader& r) {
   s.participantsWhere = s.where;
   const xmlNode* minIterations = nullptr;
   AtMostOnce once;
+  // preCICE sends substeps by default only where they can be used: in implicit and multi schemes.
+  const bool substepsByDefault =
+      s.type != SchemeType::SerialExplicit && s.type != SchemeType::ParallelExplicit;
   for (const xmlNode* child : elementChildren(node)) {
     const std::string name = qualifiedName(child);
     if (name == "exchange") {
       s.exchanges.push_back({r.text(child, "data"), r.text(child, "mesh"), r.text(child, "from"),
                              r.text(child, "to"), r.boolean(child, "initialize", false),
-                             r.boolean(child, "substeps", true), r.where(child)});
+                             r.boolean(child, "substeps", substepsByDefault), r.where(child)});
     } else if (name == "participant") { // coupling-scheme:multi
       const std::string participant = r.text(child, "name");
       s.participants.push_back(participant);

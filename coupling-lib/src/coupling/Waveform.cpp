@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace tether::coupling {
 
@@ -68,53 +69,80 @@ void Waveform::moveToNextWindow() {
   keepStartOnly();
 }
 
-namespace {
-// The two samples bracketing s and the weight of the right one.
-struct Bracket {
-  int left, right;
-  double weight;
-};
-Bracket bracket(const std::vector<double>& times, double s) {
-  const int n = static_cast<int>(times.size());
-  if (n == 1 || s <= times.front())
-    return {0, 0, 0.0};
-  if (s >= times.back())
-    return {n - 1, n - 1, 0.0};
+const std::vector<Waveform::Term>& Waveform::stencil(double s) const {
+  // Two instants closer than this are the same (preCICE compares times to 1e-14 as well).
+  constexpr double sameInstant = 1e-14;
+  terms_.clear();
+  const int n = sampleCount();
+  const int degree = usedDegree();
+  if (degree == 0) { // the sample at or after s
+    int i = 0;
+    while (i < n - 1 && times_[i] < s - sameInstant)
+      ++i;
+    terms_.push_back({i, 1.0});
+    return terms_;
+  }
+  if (s <= times_.front() || s >= times_.back()) {
+    terms_.push_back({s <= times_.front() ? 0 : n - 1, 1.0});
+    return terms_;
+  }
   const int right =
-      static_cast<int>(std::upper_bound(times.begin(), times.end(), s) - times.begin());
+      static_cast<int>(std::upper_bound(times_.begin(), times_.end(), s) - times_.begin());
   const int left = right - 1;
-  return {left, right, (s - times[left]) / (times[right] - times[left])};
+  if (std::abs(s - times_[left]) <= sameInstant) { // at a sample (most reads): its values
+    terms_.push_back({left, 1.0});
+    return terms_;
+  }
+  if (degree == 1) {
+    const double weight = (s - times_[left]) / (times_[right] - times_[left]);
+    terms_.push_back({left, 1.0 - weight});
+    terms_.push_back({right, weight});
+    return terms_;
+  }
+  if (!spline_.fits(times_, degree))
+    spline_.reset(times_, degree);
+  spline_.weights(s, splineWeights_);
+  for (int i = 0; i < n; ++i)
+    if (splineWeights_[i] != 0.0)
+      terms_.push_back({i, splineWeights_[i]});
+  return terms_;
 }
-} // namespace
 
 void Waveform::sample(double s, std::span<double> out) const {
-  const Bracket b = bracket(times_, s);
-  auto left = values(b.left);
-  if (b.weight == 0.0) { // at a sample (a window end, most reads): a plain copy
-    std::copy(left.begin(), left.end(), out.begin());
+  const std::vector<Term>& terms = stencil(s);
+  auto first = values(terms.front().sample);
+  if (terms.size() == 1) { // at a sample: a plain copy
+    std::copy(first.begin(), first.end(), out.begin());
     return;
   }
-  auto right = values(b.right);
   for (int i = 0; i < valueCount_; ++i)
-    out[i] = (1.0 - b.weight) * left[i] + b.weight * right[i];
+    out[i] = terms.front().weight * first[i];
+  for (std::size_t t = 1; t < terms.size(); ++t) {
+    const double* x = values(terms[t].sample).data();
+    const double weight = terms[t].weight;
+    for (int i = 0; i < valueCount_; ++i)
+      out[i] += weight * x[i];
+  }
 }
 
 void Waveform::sample(double s, std::span<const int> ids, int components,
                       std::span<double> out) const {
-  const Bracket b = bracket(times_, s);
-  const double* left = values(b.left).data();
-  const double* right = values(b.right).data();
+  const std::vector<Term>& terms = stencil(s);
+  const double* first = values(terms.front().sample).data();
   std::size_t k = 0;
-  if (b.weight == 0.0) { // at a sample: a gather without arithmetic
+  if (terms.size() == 1) { // at a sample: a gather without arithmetic
     for (int id : ids)
       for (int c = 0; c < components; ++c, ++k)
-        out[k] = left[static_cast<std::size_t>(id) * components + c];
+        out[k] = first[static_cast<std::size_t>(id) * components + c];
     return;
   }
   for (int id : ids)
     for (int c = 0; c < components; ++c, ++k) {
       const std::size_t i = static_cast<std::size_t>(id) * components + c;
-      out[k] = (1.0 - b.weight) * left[i] + b.weight * right[i];
+      double value = 0.0;
+      for (const Term& t : terms)
+        value += t.weight * values(t.sample)[i];
+      out[k] = value;
     }
 }
 

@@ -1,9 +1,14 @@
 #pragma once
 // Samples of one data field over the current time window, at normalised window times
-// s in [0, 1] (s = (t - windowStart) / windowSize), interpolated linearly in between
-// (preCICE v3 waveform degree 1). Each sample owns its buffer, so starting the next window
+// s in [0, 1] (s = (t - windowStart) / windowSize), interpolated in between as preCICE v3 does
+// for the data's waveform degree: 0 takes the sample at or after s, 1 interpolates linearly,
+// 2 and more through a B-spline of that degree (BSplineWeights); with fewer samples than the
+// degree needs, the highest degree they allow. Each sample owns its buffer, so starting the next window
 // swaps buffers instead of copying, and a receive can write straight into a new sample; dropped
 // buffers are kept for reuse, so a steady run allocates nothing.
+#include "coupling/BSplineWeights.hpp"
+
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -15,6 +20,9 @@ public:
   explicit Waveform(int valueCount = 0) { resize(valueCount); }
 
   void resize(int valueCount);
+  /// The interpolation degree (preCICE's waveform-degree, 0 or more); 1 unless set.
+  void setDegree(int degree) { degree_ = degree; }
+  int degree() const { return degree_; }
   int valueCount() const { return valueCount_; }
   int sampleCount() const { return static_cast<int>(times_.size()); }
   double time(int sample) const { return times_[sample]; }
@@ -42,15 +50,27 @@ public:
   /// Starts the next window: the last sample becomes the start sample.
   void moveToNextWindow();
 
-  /// Linear interpolation at s (constant beyond the last sample).
+  /// The interpolated values at s (constant beyond the last sample).
   void sample(double s, std::span<double> out) const;
   /// Same, only for the vertices `ids` (each `components` values) — readData's gather.
   void sample(double s, std::span<const int> ids, int components, std::span<double> out) const;
 
 private:
   static std::uint64_t freshId();
+  /// The degree the samples allow: at most one less than their number.
+  int usedDegree() const { return std::min(degree_, sampleCount() - 1); }
+  /// The samples and weights whose sum is the value at s (in terms_).
+  struct Term {
+    int sample;
+    double weight;
+  };
+  const std::vector<Term>& stencil(double s) const;
 
   int valueCount_ = 0;
+  int degree_ = 1;
+  mutable BSplineWeights spline_; // refitted when the sample times change
+  mutable std::vector<double> splineWeights_;
+  mutable std::vector<Term> terms_;
   std::vector<std::uint64_t> ids_; // per sample
   std::vector<double> times_;
   std::vector<std::vector<double>> samples_;

@@ -92,6 +92,7 @@ ParticipantImpl::ParticipantImpl(std::string_view name, std::string_view configF
       DataContext& f = state.fields[d];
       f.config = config_.findData(d);
       f.components = f.config->isVector ? state.config->dimensions : 1;
+      f.waveform.setDegree(f.config->waveformDegree);
     }
   exporter_ = std::make_unique<exporting::Exporter>(name_, *participantConfig_);
   profiler_.stop();

@@ -1,11 +1,11 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 8 expect: "waveform-degree="2" is not supported yet" -->
+<!-- expect-line: 38 expect: "(constant in time), so its substeps would never be used" -->
 <precice-configuration>
   <log>
     <sink filter="%Severity% > debug" format="---[tether] %Severity% %Message%" enabled="true" />
   </log>
   <data:vector name="Data-One" />
-  <data:vector name="Data-Two" waveform-degree="2" />
+  <data:vector name="Data-Two" waveform-degree="0" />
   <mesh name="SolverOne-Mesh" dimensions="3">
     <use-data name="Data-One" />
     <use-data name="Data-Two" />
@@ -35,7 +35,7 @@
     <max-iterations value="2" />
     <min-iterations value="2" />
     <exchange data="Data-One" mesh="SolverOne-Mesh" from="SolverOne" to="SolverTwo" />
-    <exchange data="Data-Two" mesh="SolverOne-Mesh" from="SolverTwo" to="SolverOne" />
+    <exchange data="Data-Two" mesh="SolverOne-Mesh" from="SolverTwo" to="SolverOne" substeps="true" />
     <relative-convergence-measure data="Data-One" mesh="SolverOne-Mesh" limit="1e-4" />
   </coupling-scheme:serial-implicit>
 </precice-configuration>

@@ -23,8 +23,8 @@ bool startsWith(const std::string& s, std::string_view prefix) {
 bool unsupportedElement(const std::string& name, Unsupported& out) {
   if (startsWith(name, "mapping:")) {
     const std::string method = name.substr(8);
-    static constexpr std::array<std::string_view, 5> methods = {
-        "nearest-neighbor-gradient", "linear-cell-interpolation", "axial-geometric-multiscale",
+    static constexpr std::array<std::string_view, 4> methods = {
+        "nearest-neighbor-gradient", "axial-geometric-multiscale",
         "radial-geometric-multiscale", "coarse-grained"};
     bool known = startsWith(method, "coarse-grained");
     for (std::string_view m : methods)
@@ -32,7 +32,8 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
     if (!known)
       return false;
     out = {"mapping method '" + method + "' is not supported yet",
-           "Tether implements mapping:nearest-neighbor, nearest-projection, rbf-global-direct, "
+           "Tether implements mapping:nearest-neighbor, nearest-projection, "
+           "linear-cell-interpolation, rbf-global-direct, "
            "rbf-global-iterative, rbf-pum-direct, rbf, infinite-plate-spline, virtual-surface "
            "and node-to-element"};
     return true;

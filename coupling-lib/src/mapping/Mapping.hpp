@@ -20,6 +20,9 @@ public:
   config::MappingConstraint constraint() const { return constraint_; }
 
   virtual void computeMapping(const mesh::Mesh& from, const mesh::Mesh& to) = 0;
+  /// What the participant should log after computeMapping (e.g. vertices that took a
+  /// fallback); empty when there is nothing to say.
+  virtual std::string report() const { return {}; }
   /// `in` has from.vertexCount()*components values, `out` to.vertexCount()*components.
   virtual void map(std::span<const double> in, std::span<double> out, int components) const = 0;
 

@@ -1,4 +1,5 @@
 #include "mapping/InfinitePlateSplineMapping.hpp"
+#include "mapping/LinearCellInterpolationMapping.hpp"
 #include "mapping/Mapping.hpp"
 #include "mapping/NearestNeighborMapping.hpp"
 #include "mapping/NearestProjectionMapping.hpp"
@@ -25,6 +26,8 @@ std::unique_ptr<Mapping> createMapping(const config::MappingConfig& config) {
                             std::to_string(config.where.line) + ")";
   if (config.method == "nearest-projection")
     return std::make_unique<NearestProjectionMapping>(config.constraint, label);
+  if (config.method == "linear-cell-interpolation")
+    return std::make_unique<LinearCellInterpolationMapping>(config.constraint, label);
   if (config.method == "rbf-global-direct")
     return std::make_unique<RbfMapping>(
         config.constraint, BasisFunction(config.basis, label), config.polynomial,

@@ -82,7 +82,8 @@ bool ParticipantImpl::requiresMeshConnectivityFor(std::string_view mesh) const {
   // the mesh mapped from (consistent) or to (conservative).
   for (const auto& p : config_.participants)
     for (const auto& m : p.mappings)
-      if ((m.method == "nearest-projection" || m.method == "node-to-element") &&
+      if ((m.method == "nearest-projection" || m.method == "node-to-element" ||
+           m.method == "linear-cell-interpolation") &&
           (m.constraint == config::MappingConstraint::Conservative ? m.to : m.from) == mesh)
         return true;
   return false;

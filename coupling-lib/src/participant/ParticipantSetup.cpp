@@ -114,9 +114,11 @@ void ParticipantImpl::computeMappings() {
                   ":" + std::to_string(c.where.line) + "): mesh '" +
                   (totals[2 * i] == 0 ? c.from : c.to) +
                   "' has no vertices; define its vertices before initialize()");
-    if (m.from->mesh.vertexCount() > 0 && m.to->mesh.vertexCount() > 0)
+    if (m.from->mesh.vertexCount() > 0 && m.to->mesh.vertexCount() > 0) {
       m.mapping->computeMapping(m.from->mesh, m.to->mesh);
-    else
+      if (const std::string report = m.mapping->report(); !report.empty())
+        logger_.info("mapping", report);
+    } else
       m.active = false;
     checkCompanion(m);
     mappings_.push_back(std::move(m));

@@ -24,8 +24,8 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
   if (startsWith(name, "mapping:")) {
     const std::string method = name.substr(8);
     static constexpr std::array<std::string_view, 4> methods = {
-        "nearest-neighbor-gradient", "axial-geometric-multiscale",
-        "radial-geometric-multiscale", "coarse-grained"};
+        "nearest-neighbor-gradient", "axial-geometric-multiscale", "radial-geometric-multiscale",
+        "coarse-grained"};
     bool known = startsWith(method, "coarse-grained");
     for (std::string_view m : methods)
       known = known || method == m;

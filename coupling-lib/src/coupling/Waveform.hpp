@@ -3,9 +3,9 @@
 // s in [0, 1] (s = (t - windowStart) / windowSize), interpolated in between as preCICE v3 does
 // for the data's waveform degree: 0 takes the sample at or after s, 1 interpolates linearly,
 // 2 and more through a B-spline of that degree (BSplineWeights); with fewer samples than the
-// degree needs, the highest degree they allow. Each sample owns its buffer, so starting the next window
-// swaps buffers instead of copying, and a receive can write straight into a new sample; dropped
-// buffers are kept for reuse, so a steady run allocates nothing.
+// degree needs, the highest degree they allow. Each sample owns its buffer, so starting the next
+// window swaps buffers instead of copying, and a receive can write straight into a new sample;
+// dropped buffers are kept for reuse, so a steady run allocates nothing.
 #include "coupling/BSplineWeights.hpp"
 
 #include <algorithm>

@@ -57,12 +57,15 @@ public:
     return false;
   }
 
-  int vertex(int cell, int j) const { return cells_[static_cast<std::size_t>(cell) * corners_ + j]; }
+  int vertex(int cell, int j) const {
+    return cells_[static_cast<std::size_t>(cell) * corners_ + j];
+  }
   int corners() const { return corners_; }
 
 private:
   const double* corner(int cell, int j) const {
-    return mesh_.coordinates().data() + static_cast<std::size_t>(vertex(cell, j)) * mesh_.dimensions();
+    return mesh_.coordinates().data() +
+           static_cast<std::size_t>(vertex(cell, j)) * mesh_.dimensions();
   }
 
   // Solves p = x0 + sum_j lambda_j (x_j - x0) by Cramer's rule (2x2 or 3x3); true if p is in the
@@ -167,7 +170,8 @@ std::string LinearCellInterpolationMapping::report() const {
     return {};
   return label_ + ": " + std::to_string(fallbackCount_) +
          " vertices lie in no cell and took the nearest point of the mesh instead (largest "
-         "distance " + std::to_string(largestFallbackDistance_) + ")";
+         "distance " +
+         std::to_string(largestFallbackDistance_) + ")";
 }
 
 } // namespace tether::mapping

@@ -56,12 +56,10 @@ Mesh tetrahedra(int n) {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const int v0 = id(i, j, k), v7 = id(i + 1, j + 1, k + 1);
-        const int path[6][2] = {{id(i + 1, j, k), id(i + 1, j + 1, k)},
-                                {id(i + 1, j, k), id(i + 1, j, k + 1)},
-                                {id(i, j + 1, k), id(i + 1, j + 1, k)},
-                                {id(i, j + 1, k), id(i, j + 1, k + 1)},
-                                {id(i, j, k + 1), id(i + 1, j, k + 1)},
-                                {id(i, j, k + 1), id(i, j + 1, k + 1)}};
+        const int path[6][2] = {
+            {id(i + 1, j, k), id(i + 1, j + 1, k)}, {id(i + 1, j, k), id(i + 1, j, k + 1)},
+            {id(i, j + 1, k), id(i + 1, j + 1, k)}, {id(i, j + 1, k), id(i, j + 1, k + 1)},
+            {id(i, j, k + 1), id(i + 1, j, k + 1)}, {id(i, j, k + 1), id(i, j + 1, k + 1)}};
         for (const auto& p : path)
           cells.insert(cells.end(), {v0, p[0], p[1], v7});
       }

@@ -7,3 +7,13 @@ set_target_properties(tether_python PROPERTIES OUTPUT_NAME tether
 target_link_libraries(tether_python PRIVATE Tether::tether)
 install(TARGETS tether_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 
+
+# preCICE's module name as an alias package (adapters/python/precice), for pyprecice scripts:
+# copied to build/python/precice-compat and installed with the precice-compat component only,
+# since it would shadow a real pyprecice.
+configure_file(precice/__init__.py ${PROJECT_BINARY_DIR}/python/precice-compat/precice/__init__.py
+               COPYONLY)
+install(FILES precice/__init__.py DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/precice
+        COMPONENT precice-compat EXCLUDE_FROM_ALL)
+install(TARGETS tether_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages
+        COMPONENT precice-compat EXCLUDE_FROM_ALL)

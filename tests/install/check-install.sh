@@ -33,4 +33,13 @@ mkdir "$work/compat-run" && cp "$config" "$work/compat-run/"
 wait $!
 grep -q "SolverOne: 2 time windows, 4 solver calls, 2 repeated iterations; last values read: 6 6 6 6 6 6 6 6 6" "$work/compat-run/one.log"
 grep -q "SolverTwo: 2 time windows, 4 solver calls, 2 repeated iterations; last values read: 7 7 7 7 7 7 7 7 7" "$work/compat-run/two.log"
-echo "install check passed: find_package(Tether), pkg-config and find_package(precice) consumers run"
+# pyprecice's module name: a script that does `import precice` runs on the compat prefix.
+if compgen -G "$work/compat/lib/python3/dist-packages/tether*.so" > /dev/null; then
+  (cd "$work/compat-run" && LD_LIBRARY_PATH="$work/compat/lib" \
+    PYTHONPATH="$work/compat/lib/python3/dist-packages" python3 -c "
+import precice
+p = precice.Participant('SolverOne', 'precice-config.xml', 0, 1)
+assert p.get_mesh_dimensions('SolverOne-Mesh') == 3
+print('import precice:', precice.get_version_information())") | grep -q "import precice: Tether"
+fi
+echo "install check passed: find_package(Tether), pkg-config and find_package(precice) consumers run; import precice works"

@@ -92,25 +92,36 @@ TEST(Export, VtuCsvAndWatchPointFilesHoldTheWindowData) {
       });
   std::filesystem::current_path(cwd);
 
-  const std::string vtu = slurp(dir / "vtu" / "A-A-Mesh.dt2.vtu");
+  // preCICE's names: MESH-PARTICIPANT.init/.dtN, and the ParaView series of the VTK formats.
+  EXPECT_TRUE(std::filesystem::exists(dir / "vtu" / "A-Mesh-A.init.vtu"));
+  EXPECT_EQ(slurp(dir / "vtu" / "A-Mesh-A.vtu.series"),
+            "{ \"file-series-version\" : \"1.0\", \"files\" : [ { \"name\" : "
+            "\"A-Mesh-A.init.vtu\", \"time\" : 0 }, { \"name\" : \"A-Mesh-A.dt1.vtu\", "
+            "\"time\" : 0.5 }, { \"name\" : \"A-Mesh-A.dt2.vtu\", \"time\" : 1 } ] }\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "csv" / "A-Mesh-A.csv.series"));
+  const std::string vtu = slurp(dir / "vtu" / "A-Mesh-A.dt2.vtu");
   EXPECT_THAT(vtu, HasSubstr("NumberOfPoints=\"3\" NumberOfCells=\"1\""));
   EXPECT_THAT(vtu, HasSubstr("Name=\"Force\" NumberOfComponents=\"3\""));
   EXPECT_THAT(vtu, HasSubstr("6 0 0")); // vertex 2's force in window 2, padded to 3D
-  EXPECT_TRUE(std::filesystem::exists(dir / "vtu" / "A-A-Mesh.dt1.vtu"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "csv" / "A-A-Mesh.dt1.csv")); // every 2nd window
-  const std::string csv = slurp(dir / "csv" / "A-A-Mesh.dt2.csv");
+  EXPECT_TRUE(std::filesystem::exists(dir / "vtu" / "A-Mesh-A.dt1.vtu"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "csv" / "A-Mesh-A.dt1.csv")); // every 2nd window
+  const std::string csv = slurp(dir / "csv" / "A-Mesh-A.dt2.csv");
   EXPECT_THAT(csv, HasSubstr("x;y;Force:0;Force:1;Pressure"));
   EXPECT_THAT(csv, HasSubstr("1;0;4;0;7")); // vertex 1: force 2*2, pressure 7 (lagged)
-  EXPECT_THAT(slurp(dir / "vtk" / "A-A-Mesh.dt1.vtk"), HasSubstr("CELL_TYPES 1\n5"));
-  const std::string vtp = slurp(dir / "vtp" / "A-A-Mesh.dt2.vtp");
+  EXPECT_THAT(slurp(dir / "vtk" / "A-Mesh-A.dt1.vtk"), HasSubstr("CELL_TYPES 1\n5"));
+  const std::string vtp = slurp(dir / "vtp" / "A-Mesh-A.dt2.vtp");
   EXPECT_THAT(vtp, HasSubstr("<VTKFile type=\"PolyData\""));
   EXPECT_THAT(vtp, HasSubstr("NumberOfPoints=\"3\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
                              "NumberOfStrips=\"0\" NumberOfPolys=\"1\""));
   EXPECT_THAT(vtp, HasSubstr("<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" "
                              "format=\"ascii\">\n0 1 2 \n"));
   EXPECT_THAT(vtp, HasSubstr("6 0 0")); // vertex 2's force in window 2, padded to 3D
-  const std::string watch = slurp(dir / "A-watchpoint-tip.log");
-  EXPECT_THAT(watch, HasSubstr("Time  Force0  Force1  Pressure"));
-  EXPECT_THAT(watch, HasSubstr("0.5  2  0  7")); // nearest vertex (1,0), window 1
-  EXPECT_THAT(watch, HasSubstr("1  4  0  7"));
+  // preCICE's layout: header, a row at initialize, one per window (nearest vertex (1, 0)).
+  const std::string watch = slurp(dir / "precice-A-watchpoint-tip.log");
+  EXPECT_THAT(watch, HasSubstr("  Time  Coordinate0  Coordinate1  Force0  Force1  Pressure\n"
+                               " 0.00000000e+00   1.00000000e+00   0.00000000e+00"));
+  EXPECT_THAT(watch, HasSubstr("\n 5.00000000e-01   1.00000000e+00   0.00000000e+00   "
+                               "2.00000000e+00   0.00000000e+00   7.00000000e+00"));
+  EXPECT_THAT(watch, HasSubstr("\n 1.00000000e+00   1.00000000e+00   0.00000000e+00   "
+                               "4.00000000e+00   0.00000000e+00   7.00000000e+00"));
 }

@@ -106,7 +106,9 @@ Result run(const std::string& name, const std::string& tag, const std::string& e
             result.fluidForce[k] += f[3 * v + k];
           }
         p.initialize();
-        p.readData("Fluid-Mesh", "Displacement", ids, 0.0, u);
+        // The structure's window-1 displacement is the window's end (its start is zero: no
+        // initial data).
+        p.readData("Fluid-Mesh", "Displacement", ids, p.getMaxTimeStepSize(), u);
         for (int v = 0; v < 400; ++v) {
           const auto d = displacement(x[3 * v], x[3 * v + 1]);
           for (int k = 0; k < 3; ++k)
@@ -272,7 +274,7 @@ TEST(MappingSelection, NodeToElementFromXmlMovesRigidlyAndKeepsForceAndMoment) {
         p.setMeshVertices("Fluid-Mesh", x, ids);
         p.initialize();
         std::vector<double> u(1500), f(1500);
-        p.readData("Fluid-Mesh", "Displacement", ids, 0.0, u);
+        p.readData("Fluid-Mesh", "Displacement", ids, p.getMaxTimeStepSize(), u);
         for (int v = 0; v < 500; ++v)
           for (int k = 0; k < 3; ++k) {
             worst = std::max(worst, std::abs(u[3 * v + k] - rigid(&x[3 * v], k)));

@@ -226,8 +226,9 @@ TEST(MultiScheme, AFieldSentToTwoPartnersReachesBoth) {
                                   },
                                   [&] { reader("B", b); }, [&] { reader("C", c); }});
   // (start, end) per window: B's window runs from A's previous value to this one, which needs
-  // both samples even though A's other scheme (listed first) completed its window before.
-  EXPECT_EQ(b, (std::vector<double>{10, 10, 10, 20, 20, 30}));
+  // both samples even though A's other scheme (listed first) completed its window before; the
+  // first window starts from zero (no initial data, as in preCICE).
+  EXPECT_EQ(b, (std::vector<double>{0, 10, 10, 20, 20, 30}));
   EXPECT_EQ(c, (std::vector<double>{0, 0, 10, 10, 20, 20}));
 }
 

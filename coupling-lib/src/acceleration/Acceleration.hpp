@@ -6,6 +6,7 @@
 #include "config/Configuration.hpp"
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct DataBlock {
   int offset = 0;
   int size = 0;
   double scaling = 1.0; // from <data scaling="..."/>, used by the constant preconditioner
+  bool primary = true;  // listed in the acceleration; the others (after them) are only updated
 };
 
 class Acceleration {
@@ -30,14 +32,25 @@ public:
   virtual void performAcceleration(std::span<double> values, std::span<const double> previous,
                                    int iteration) = 0;
 
-  /// The current window converged (or hit max-iterations); keep what later windows may reuse.
-  virtual void iterationsConverged() = 0;
+  /// The current window converged (or hit max-iterations) with the solvers' output `values`
+  /// (H(x_k)) from the input `previous` (x_k); neither is changed. Keeps what later windows may
+  /// reuse (IQN: the last difference too, as preCICE adds it).
+  virtual void iterationsConverged(std::span<const double> values,
+                                   std::span<const double> previous) = 0;
 
+  /// Least-squares columns (IQN) for preCICE's iterations log: used now, and deleted by the
+  /// filter or dropped (column limit, old windows) since the current window's first iteration.
+  struct Columns {
+    int used = 0, deleted = 0, dropped = 0;
+  };
+  /// Empty for relaxation methods (their log has no column entries).
+  virtual std::optional<Columns> columns() const { return std::nullopt; }
   /// Number of columns currently used (IQN), for logging and tests; 0 for relaxation methods.
-  virtual int usedColumns() const { return 0; }
+  int usedColumns() const { return columns() ? columns()->used : 0; }
 };
 
-/// Builds the configured acceleration for data laid out as `blocks` (total size = sum of sizes).
+/// Builds the configured acceleration for data laid out as `blocks` (total size = sum of sizes;
+/// the listed, primary blocks first).
 /// `products` (kept by reference) computes its inner products; serial by default.
 std::unique_ptr<Acceleration>
 createAcceleration(const config::AccelerationConfig& config, std::vector<DataBlock> blocks,

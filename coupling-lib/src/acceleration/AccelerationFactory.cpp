@@ -2,7 +2,8 @@
 #include "acceleration/Acceleration.hpp"
 #include "acceleration/AitkenAcceleration.hpp"
 #include "acceleration/ConstantRelaxation.hpp"
-#include "acceleration/IQNILSAcceleration.hpp"
+#include "acceleration/IQNIMVJAcceleration.hpp"
+#include "acceleration/QuasiNewtonAcceleration.hpp"
 
 #include <utility>
 
@@ -11,8 +12,14 @@ namespace tether::acceleration {
 std::unique_ptr<Acceleration> createAcceleration(const config::AccelerationConfig& config,
                                                  std::vector<DataBlock> blocks,
                                                  const InnerProducts& products) {
-  int size = 0;
+  int size = 0, primary = 0;
+  bool secondarySeen = false;
   for (const auto& block : blocks) {
+    if (block.primary && secondarySeen)
+      throw Error("Accelerated data \"" + block.name +
+                  "\" is listed after data that is not: the listed data must come first");
+    secondarySeen = secondarySeen || !block.primary;
+    primary += block.primary ? block.size : 0;
     if (block.size < 0 || block.offset != size) {
       throw Error("Accelerated data \"" + block.name + "\" has offset " +
                   std::to_string(block.offset) + " and size " + std::to_string(block.size) +
@@ -25,10 +32,20 @@ std::unique_ptr<Acceleration> createAcceleration(const config::AccelerationConfi
   switch (config.type) {
   case config::AccelerationType::Constant:
     return std::make_unique<ConstantRelaxation>(config.relaxation, size);
-  case config::AccelerationType::Aitken:
-    return std::make_unique<AitkenAcceleration>(config.relaxation, size, products);
+  case config::AccelerationType::Aitken: {
+    auto aitken = std::make_unique<AitkenAcceleration>(config.relaxation, size, primary, products);
+    std::vector<DataBlock> listed;
+    for (const DataBlock& b : blocks)
+      if (b.primary)
+        listed.push_back(b);
+    if (listed.size() > 1)
+      aitken->usePreconditioner(config, std::move(listed));
+    return aitken;
+  }
   case config::AccelerationType::IQNILS:
     return std::make_unique<IQNILSAcceleration>(config, std::move(blocks), products);
+  case config::AccelerationType::IQNIMVJ:
+    return std::make_unique<IQNIMVJAcceleration>(config, std::move(blocks), products);
   }
   throw Error("Unknown acceleration type");
 }

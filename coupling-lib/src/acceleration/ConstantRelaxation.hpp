@@ -11,7 +11,7 @@ public:
 
   void performAcceleration(std::span<double> values, std::span<const double> previous,
                            int iteration) override;
-  void iterationsConverged() override {}
+  void iterationsConverged(std::span<const double>, std::span<const double>) override {}
 
 private:
   double omega_;

@@ -10,7 +10,8 @@ using config::PreconditionerType;
 Preconditioner::Preconditioner(PreconditionerType type, int freezeAfter,
                                std::vector<DataBlock> blocks, const InnerProducts& products)
     : type_(type), products_(&products), freezeAfter_(freezeAfter), blocks_(std::move(blocks)),
-      weights_(blocks_.size(), 1.0), residualSum_(blocks_.size(), 0.0) {
+      weights_(blocks_.size(), 1.0), residualSum_(blocks_.size(), 0.0),
+      lastSetSum_(blocks_.size(), 0.0) {
   if (type_ == PreconditionerType::Constant) {
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       if (!(blocks_[b].scaling > 0.0) || !std::isfinite(blocks_[b].scaling)) {
@@ -60,13 +61,24 @@ bool Preconditioner::update(const Eigen::Ref<const Eigen::VectorXd>& values,
     }
     const double total = products_->norm(residual);
     if (total > 0.0) {
-      for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      for (std::size_t b = 0; b < blocks_.size(); ++b)
         residualSum_[b] += products_->norm(residual.segment(blocks_[b].offset, blocks_[b].size),
                                            blocks_[b].offset) /
                            total;
-        changed |= setWeight(b, 1.0 / residualSum_[b]);
-      }
     }
+    // update-on-threshold (preCICE): after the first window the weights change only when some
+    // block's sum moved by more than a factor of 10 since they were last set.
+    bool reset = completedWindows_ == 0 || !updateOnThreshold_;
+    for (std::size_t b = 0; b < blocks_.size() && !reset; ++b) {
+      const double factor = residualSum_[b] > 0.0 ? lastSetSum_[b] / residualSum_[b] : 1.0;
+      reset = factor > 10.0 || factor < 0.1;
+    }
+    if (reset)
+      for (std::size_t b = 0; b < blocks_.size(); ++b) {
+        if (residualSum_[b] > 0.0)
+          changed |= setWeight(b, 1.0 / residualSum_[b]);
+        lastSetSum_[b] = residualSum_[b];
+      }
     break;
   }
   case PreconditionerType::Constant:

@@ -8,7 +8,9 @@
 //                 first iteration of each later window (preCICE updates it at window completion)
 //   residual:     w_b = 1 / ||r_b||, recomputed at every iteration
 //   residual-sum: s_b += ||r_b|| / ||r|| at every iteration, s_b = 0 at each window start,
-//                 w_b = 1 / s_b
+//                 w_b = 1 / s_b; with update-on-threshold (preCICE's default) only in the first
+//                 window, and later when some s_b differs from its value at the last update by
+//                 more than a factor of 10
 // A norm (or sum) that is zero (e.g. a block with no vertices, or a zero residual) keeps the
 // previous weight (initially 1) instead of producing inf/NaN.
 // freeze-after N > 0: once N windows have completed the weights are never updated again.
@@ -43,6 +45,8 @@ public:
     }
   }
 
+  /// residual-sum: after the first window update only past a factor-10 change (default true).
+  void setUpdateOnThreshold(bool on) { updateOnThreshold_ = on; }
   const std::vector<double>& weights() const { return weights_; }
   bool frozen() const { return frozen_; }
 
@@ -55,6 +59,8 @@ private:
   std::vector<DataBlock> blocks_;
   std::vector<double> weights_;
   std::vector<double> residualSum_;
+  std::vector<double> lastSetSum_; // residual sums when the weights were last set
+  bool updateOnThreshold_ = true;
   int completedWindows_ = 0;
   bool frozen_ = false;
 };

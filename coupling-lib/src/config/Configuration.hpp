@@ -184,8 +184,9 @@ struct ConvergenceMeasureConfig {
   SourceLocation where;
 };
 
-enum class AccelerationType { Constant, Aitken, IQNILS };
-enum class FilterType { None, QR1, QR2 };
+enum class AccelerationType { Constant, Aitken, IQNILS, IQNIMVJ };
+enum class ImvjRestart { None, Zero, SVD };
+enum class FilterType { None, QR1, QR1Absolute, QR2, QR3 };
 enum class PreconditionerType { Constant, Value, Residual, ResidualSum };
 
 struct AccelerationDataConfig {
@@ -204,7 +205,11 @@ struct AccelerationConfig {
   FilterType filter = FilterType::QR2;
   double filterLimit = 1e-2;
   PreconditionerType preconditioner = PreconditionerType::ResidualSum;
-  int preconditionerFreezeAfter = -1; // -1: never freeze
+  int preconditionerFreezeAfter = -1;          // -1: never freeze
+  bool preconditionerUpdateOnThreshold = true; // residual-sum: update past a factor of 10 only
+  ImvjRestart imvjRestart = ImvjRestart::SVD;  // IQN-IMVJ
+  int imvjChunkSize = 8;
+  double imvjTruncation = 0.0; // RS-SVD; 0 without <imvj-restart-mode> (preCICE)
   std::vector<AccelerationDataConfig> data;
   SourceLocation where;
 };

@@ -78,6 +78,11 @@ MappingConfig parseMapping(const xmlNode* node, NodeReader& r) {
     for (int k = 0; k < 3; ++k)
       m.deadAxes[k] = r.boolean(node, dead[k], false);
     m.solverRtol = r.number(node, "solver-rtol", 1e-9);
+    // preCICE's PETSc preallocation strategy; Tether preallocates the exact non-zeros.
+    if (r.text(node, "preallocation", "tree") != "tree")
+      r.diagnostics().warn(r.where(node), "mapping:" + m.method, "preallocation",
+                           "preallocation has no effect",
+                           "Tether always preallocates the exact non-zeros");
     m.verticesPerCluster = r.integer(node, "vertices-per-cluster", 50);
     m.relativeOverlap = r.number(node, "relative-overlap", 0.15);
     m.projectToInput = r.boolean(node, "project-to-input", true);
@@ -250,6 +255,10 @@ Configuration buildConfiguration(const xmlNode* root, const std::string& file,
   NodeReader r(file, diagnostics);
   Configuration config;
   config.file = file;
+  // preCICE gates its experimental features behind this flag; Tether gates none.
+  if (r.boolean(root, "experimental", false))
+    diagnostics.warn(r.where(root), "precice-configuration", "experimental",
+                     "experimental=\"true\" has no effect", "Tether has no experimental features");
   if (r.boolean(root, "allow-remeshing", false))
     r.notSupported(root, "allow-remeshing", "allow-remeshing=\"true\"",
                    "meshes are fixed after initialize() in Tether");

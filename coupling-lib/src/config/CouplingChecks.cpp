@@ -41,6 +41,8 @@ std::string accelerationElement(const AccelerationConfig& a) {
     return "acceleration:aitken";
   case AccelerationType::IQNILS:
     return "acceleration:IQN-ILS";
+  case AccelerationType::IQNIMVJ:
+    return "acceleration:IQN-IMVJ";
   }
   return "acceleration";
 }

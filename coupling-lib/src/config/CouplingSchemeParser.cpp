@@ -35,12 +35,12 @@ ConvergenceMeasureConfig parseMeasure(const xmlNode* node, const std::string& na
 }
 
 void parseFilter(const xmlNode* node, AccelerationConfig& a, NodeReader& r) {
-  const std::string type = r.text(node, "type", "QR2");
-  a.filter = type == "QR1" ? FilterType::QR1 : FilterType::QR2;
-  a.filterLimit = r.number(node, "limit", a.filterLimit);
-  if (type != "QR1" && type != "QR2")
-    r.notSupported(node, "type", "filter type \"" + type + "\"",
-                   "use type=\"QR1\" or type=\"QR2\"");
+  const std::string type = r.text(node, "type", "QR3");
+  a.filter = type == "QR1"            ? FilterType::QR1
+             : type == "QR1-absolute" ? FilterType::QR1Absolute
+             : type == "QR3"          ? FilterType::QR3
+                                      : FilterType::QR2;   // the schema allows only these four
+  a.filterLimit = r.number(node, "limit", 1e-16); // preCICE's defaults of <filter>
 }
 
 void parsePreconditioner(const xmlNode* node, AccelerationConfig& a, NodeReader& r) {
@@ -50,16 +50,27 @@ void parsePreconditioner(const xmlNode* node, AccelerationConfig& a, NodeReader&
                      : type == "residual" ? PreconditionerType::Residual
                                           : PreconditionerType::ResidualSum;
   a.preconditionerFreezeAfter = r.integer(node, "freeze-after", -1);
+  a.preconditionerUpdateOnThreshold = r.boolean(node, "update-on-threshold", true);
 }
 
 AccelerationConfig parseAcceleration(const xmlNode* node, NodeReader& r) {
   AccelerationConfig a;
   const std::string name = qualifiedName(node);
-  a.type = name == "acceleration:constant" ? AccelerationType::Constant
-           : name == "acceleration:aitken" ? AccelerationType::Aitken
-                                           : AccelerationType::IQNILS;
+  a.type = name == "acceleration:constant"   ? AccelerationType::Constant
+           : name == "acceleration:aitken"   ? AccelerationType::Aitken
+           : name == "acceleration:IQN-IMVJ" ? AccelerationType::IQNIMVJ
+                                             : AccelerationType::IQNILS;
+  const bool quasiNewton =
+      a.type == AccelerationType::IQNILS || a.type == AccelerationType::IQNIMVJ;
+  if (quasiNewton && !r.boolean(node, "reduced-time-grid", true))
+    r.notSupported(node, "reduced-time-grid", "reduced-time-grid=\"false\"",
+                   "the quasi-Newton system is built from the window ends; leave it out");
+  // always-build-jacobian assembles J instead of its action: the same iterates.
+  const bool buildsJacobian =
+      a.type == AccelerationType::IQNIMVJ && r.boolean(node, "always-build-jacobian", false);
+  bool restartGiven = false;
   a.where = r.where(node);
-  bool hasRelaxation = false;
+  bool hasRelaxation = false, hasFilter = false, maxUsedGiven = false, reusedGiven = false;
   AtMostOnce once;
   for (const xmlNode* child : elementChildren(node)) {
     const std::string childName = qualifiedName(child);
@@ -77,11 +88,13 @@ AccelerationConfig parseAcceleration(const xmlNode* node, NodeReader& r) {
                                "typical values are 0.1 to 0.5");
     } else if (childName == "max-used-iterations") {
       a.maxUsedIterations = r.integer(child, "value", a.maxUsedIterations);
+      maxUsedGiven = true;
       if (a.maxUsedIterations < 1)
         r.diagnostics().report(r.where(child), childName, "value", "must be at least 1",
                                "the quasi-Newton system needs at least one column");
     } else if (childName == "time-windows-reused") {
       a.timeWindowsReused = r.integer(child, "value", a.timeWindowsReused);
+      reusedGiven = true;
       if (a.timeWindowsReused < 0)
         r.diagnostics().report(r.where(child), childName, "value", "must be 0 or more");
     } else if (childName == "data") {
@@ -89,9 +102,46 @@ AccelerationConfig parseAcceleration(const xmlNode* node, NodeReader& r) {
                         r.number(child, "scaling", 1.0), r.where(child)});
     } else if (childName == "filter") {
       parseFilter(child, a, r);
+      hasFilter = true;
     } else if (childName == "preconditioner") {
       parsePreconditioner(child, a, r);
+    } else if (childName == "imvj-restart-mode") {
+      const std::string type = r.text(child, "type", "RS-SVD");
+      a.imvjRestart = type == "no-restart" ? ImvjRestart::None
+                      : type == "RS-0"     ? ImvjRestart::Zero
+                                           : ImvjRestart::SVD;
+      a.imvjChunkSize = r.integer(child, "chunk-size", 8);
+      a.imvjTruncation = r.number(child, "truncation-threshold", 1e-4);
+      r.integer(child, "reused-time-windows-at-restart", 8); // RS-LS only, refused below
+      restartGiven = true;
+      if (type == "RS-LS" || type == "RS-SLIDE")
+        r.notSupported(child, "type", "imvj-restart-mode type=\"" + type + "\"",
+                       "use \"RS-SVD\", \"RS-0\" or \"no-restart\"");
+      if (buildsJacobian && type != "no-restart")
+        r.diagnostics().report(r.where(child), childName, "type",
+                               "always-build-jacobian=\"true\" needs no restart",
+                               "use type=\"no-restart\", or leave always-build-jacobian out");
     }
+  }
+  // preCICE's defaults where the element is left out: IQN relaxes by 0.1 and filters with QR3
+  // at 1e-2; Aitken starts from 0.5.
+  if (quasiNewton) {
+    if (!hasRelaxation)
+      a.relaxation = 0.1;
+    if (!hasFilter) {
+      a.filter = FilterType::QR3;
+      a.filterLimit = 1e-2;
+    }
+  }
+  // IQN-IMVJ's own defaults (preCICE): fewer columns, no reused windows (the Jacobian carries the
+  // past), RS-SVD every 8 windows without truncation unless <imvj-restart-mode> says otherwise.
+  if (a.type == AccelerationType::IQNIMVJ) {
+    if (!maxUsedGiven)
+      a.maxUsedIterations = 20;
+    if (!reusedGiven)
+      a.timeWindowsReused = 0;
+    if (buildsJacobian && !restartGiven)
+      a.imvjRestart = ImvjRestart::None;
   }
   // preCICE requires the factor of constant relaxation; there is no sensible default.
   if (a.type == AccelerationType::Constant && !hasRelaxation)

@@ -57,9 +57,9 @@ bool unsupportedElement(const std::string& name, Unsupported& out) {
            "list the two-participant schemes one after another, as preCICE v3 does"};
     return true;
   }
-  if (name == "acceleration:IQN-IMVJ" || name == "acceleration:aitken-underrelaxation") {
+  if (name == "acceleration:aitken-underrelaxation") {
     out = {"<" + name + "> is not supported yet",
-           "use acceleration:IQN-ILS, acceleration:aitken or acceleration:constant"};
+           "use acceleration:IQN-ILS, IQN-IMVJ, aitken or constant"};
     return true;
   }
   return false;

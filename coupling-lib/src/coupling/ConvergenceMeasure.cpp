@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace tether::coupling {
 namespace {
@@ -36,8 +37,8 @@ bool ConvergenceMeasure::measure(std::span<const double> previous, std::span<con
     // A field that is exactly zero and unchanged has converged.
     converged_ = residualNorm_ <= config_.limit * valueNorm_ || residualNorm_ == 0.0;
     break;
-  case MeasureType::ResidualRelative:
-    converged_ = residualNorm_ <= config_.limit * firstResidualNorm_ || residualNorm_ == 0.0;
+  case MeasureType::ResidualRelative: // strict, as preCICE's
+    converged_ = residualNorm_ < config_.limit * firstResidualNorm_ || residualNorm_ == 0.0;
     break;
   case MeasureType::AbsoluteOrRelative:
     converged_ =
@@ -45,6 +46,30 @@ bool ConvergenceMeasure::measure(std::span<const double> previous, std::span<con
     break;
   }
   return converged_;
+}
+
+std::string ConvergenceMeasure::logHeader() const {
+  using config::MeasureType;
+  const char* abbreviation = config_.type == MeasureType::Absolute           ? "Abs"
+                             : config_.type == MeasureType::Relative         ? "Rel"
+                             : config_.type == MeasureType::ResidualRelative ? "Drop"
+                                                                             : "AbsOrRel";
+  return std::string("Res") + abbreviation + "(" + config_.mesh + ":" + config_.data + ")";
+}
+
+double ConvergenceMeasure::loggedResidual() const {
+  using config::MeasureType;
+  const double infinite = std::numeric_limits<double>::infinity();
+  switch (config_.type) {
+  case MeasureType::Relative:
+    return valueNorm_ == 0.0 ? infinite : residualNorm_ / valueNorm_;
+  case MeasureType::ResidualRelative:
+    return firstResidualNorm_ == 0.0 ? infinite : residualNorm_ / firstResidualNorm_;
+  case MeasureType::Absolute:
+  case MeasureType::AbsoluteOrRelative:
+    break;
+  }
+  return residualNorm_;
 }
 
 std::string ConvergenceMeasure::describe() const {

@@ -23,6 +23,11 @@ public:
   const config::ConvergenceMeasureConfig& config() const { return config_; }
   /// "relative residual 3.2e-05 (limit 1e-04)" — for the iteration log.
   std::string describe() const;
+  /// preCICE's convergence-log column: "ResRel(Mesh:Data)" (Abs, Rel, Drop, AbsOrRel).
+  std::string logHeader() const;
+  /// preCICE's value in that column: the relative residual for Rel, the ratio to the first
+  /// residual for Drop (infinite when a norm is zero), the absolute residual for Abs and AbsOrRel.
+  double loggedResidual() const;
 
 private:
   config::ConvergenceMeasureConfig config_;

@@ -25,8 +25,6 @@ struct CouplingData {
   /// Participant on several ranks with point-to-point exchange: per value, 1 if this rank
   /// owns its vertex, 0 if another rank does (overlap of a received mesh). Empty: all owned.
   std::vector<double> weights;
-  /// False until a start value for the first window is known (initial data or first receive).
-  bool hasStartValue = false;
 
   std::string label() const { return data + "' on mesh '" + mesh; }
   int valueCount() const { return waveform->valueCount(); }

@@ -125,6 +125,24 @@ void CouplingScheme::initializeMeasuresAndAcceleration() {
         blocks.push_back({a.data + "@" + a.mesh, offset, d->valueCount(), a.scaling});
         offset += d->valueCount();
       }
+      // preCICE updates the data it does not list too, with the listed data's relaxation or
+      // quasi-Newton coefficients: in a serial scheme all the second participant sends, in a
+      // parallel or multi scheme all exchanged data.
+      forEachData([&](CouplingData& d) {
+        const bool sent = std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
+          return std::any_of(p.sends.begin(), p.sends.end(),
+                             [&](const CouplingData& s) { return &s == &d; });
+        });
+        if ((config_.isSerial() && !sent) ||
+            std::find(accelerated_.begin(), accelerated_.end(), &d) != accelerated_.end())
+          return;
+        accelerated_.push_back(&d);
+        d.tracked = true;
+        const auto w = weightsOf(d);
+        weights.insert(weights.end(), w.begin(), w.end());
+        blocks.push_back({d.data + "@" + d.mesh, offset, d.valueCount(), 1.0, false});
+        offset += d.valueCount();
+      });
       accelerationProducts_ = products(std::move(weights));
       acceleration_ = acceleration::createAcceleration(*config_.acceleration, std::move(blocks),
                                                        accelerationProducts_);
@@ -207,14 +225,18 @@ void CouplingScheme::completeWindow() {
       sendFields(p);
     }
   }
+  ++totalIterations_;
+  if (logs_ && converged)
+    logs_->windowCompleted(windows_.window(), totalIterations_, iteration_,
+                           iteration_ >= config_.minIterations &&
+                               (config_.maxIterations < 0 || iteration_ < config_.maxIterations),
+                           acceleration_ ? acceleration_->columns() : std::nullopt);
   logger_.info("coupling", "time window " + std::to_string(windows_.window()) + " iteration " +
                                std::to_string(iteration_) +
                                (!converged              ? ": not converged, repeating"
                                 : maxIterationsReached_ ? ": max-iterations reached, moving on"
                                                         : ": converged"));
   if (converged) {
-    if (acceleration_)
-      acceleration_->iterationsConverged();
     moveToNextWindow();
     if (config_.isSerial() && !isFirst_ && isCouplingOngoing())
       receiveFields(only(), !lagged); // the first participant's next window
@@ -228,6 +250,12 @@ void CouplingScheme::completeWindow() {
   readCheckpoint_ = true;
   if (config_.isSerial() && !isFirst_)
     receiveFields(only(), !lagged); // the first participant's next iterate
+}
+
+void CouplingScheme::writeIterationLogs() {
+  if (isImplicit())
+    logs_ = std::make_unique<IterationLogs>(local_, isFirst_ ? nullptr : &measures_,
+                                            !isFirst_ && acceleration_ && acceleration_->columns());
 }
 
 void CouplingScheme::holdWindow() {
@@ -252,6 +280,8 @@ bool CouplingScheme::measureAndAccelerate() {
   }
   if (!report.empty())
     logger_.info("coupling", report);
+  if (logs_)
+    logs_->iteration(windows_.window(), iteration_, measures_);
   bool converged = (allConverged || oneSuffices) && iteration_ >= config_.minIterations;
   if (!converged && iteration_ >= config_.maxIterations) {
     for (const auto& m : measures_)
@@ -269,8 +299,13 @@ bool CouplingScheme::measureAndAccelerate() {
     maxIterationsReached_ = true;
     converged = true;
   }
-  if (!converged && acceleration_)
-    accelerate();
+  if (acceleration_) {
+    gatherAccelerated();
+    if (converged)
+      acceleration_->iterationsConverged(accelerationValues_, accelerationPrevious_);
+    else
+      accelerate();
+  }
   forEachData([](CouplingData& d) {
     if (d.tracked) {
       auto end = std::as_const(*d.waveform).last();
@@ -280,20 +315,23 @@ bool CouplingScheme::measureAndAccelerate() {
   return converged;
 }
 
-void CouplingScheme::accelerate() {
-  auto scope = profiler_.scope("acceleration");
+void CouplingScheme::gatherAccelerated() {
   std::size_t offset = 0;
   for (CouplingData* d : accelerated_) {
-    auto end = d->waveform->last();
+    auto end = std::as_const(*d->waveform).last();
     std::copy(end.begin(), end.end(), accelerationValues_.begin() + offset);
     std::copy(d->previousIteration.begin(), d->previousIteration.end(),
               accelerationPrevious_.begin() + offset);
     offset += end.size();
   }
+}
+
+void CouplingScheme::accelerate() {
+  auto scope = profiler_.scope("acceleration");
   acceleration_->performAcceleration(accelerationValues_, accelerationPrevious_, iteration_);
   // The acceleration corrects the window end; substep samples get the same correction scaled
   // linearly in time, so the start value (already converged) stays fixed.
-  offset = 0;
+  std::size_t offset = 0;
   for (CouplingData* d : accelerated_) {
     Waveform& w = *d->waveform;
     const int n = w.valueCount();

@@ -12,6 +12,7 @@
 #include "config/Configuration.hpp"
 #include "coupling/ConvergenceMeasure.hpp"
 #include "coupling/CouplingData.hpp"
+#include "coupling/IterationLogs.hpp"
 #include "coupling/TimeWindows.hpp"
 #include "m2n/Channel.hpp"
 #include "utils/Logger.hpp"
@@ -65,6 +66,9 @@ public:
   bool isImplicit() const { return config_.isImplicit(); }
   bool requiresWritingCheckpoint() const { return writeCheckpoint_; }
   bool requiresReadingCheckpoint() const { return readCheckpoint_; }
+  /// Writes preCICE's iterations (and, measuring, convergence) log of this implicit scheme in
+  /// the working directory; called on one rank of the participant.
+  void writeIterationLogs();
   /// Clears the checkpoint flags at the start of a solver step.
   /// At every advance(): the checkpoint requests and "window complete" describe the last step only.
   void clearStepFlags() { writeCheckpoint_ = readCheckpoint_ = windowComplete_ = false; }
@@ -89,6 +93,7 @@ private:
   Peer& only() { return peers_.front(); } // two-participant schemes and non-controllers
   /// Second participant of an implicit scheme: measure, accelerate, decide.
   bool measureAndAccelerate();
+  void gatherAccelerated(); // window ends and previous iterates into the acceleration buffers
   void accelerate();
   void moveToNextWindow();
   void startIterations();
@@ -113,6 +118,8 @@ private:
   std::vector<double> accelerationValues_, accelerationPrevious_; // reused buffers
   std::vector<double> messageBuffer_; // reused for every field message sent or received
   int iteration_ = 1;
+  int totalIterations_ = 0;
+  std::unique_ptr<IterationLogs> logs_;
   bool windowComplete_ = false;
   bool maxIterationsReached_ = false; // known to the second participant only
   bool writeCheckpoint_ = false;

@@ -69,20 +69,15 @@ void CouplingScheme::receiveFields(Peer& peer, bool lagged) {
       for (int i = 0; i + 1 < count; ++i)
         channel.receiveSample(field.mesh, field.components, std::span<double>(messageBuffer_));
       channel.receiveSample(field.mesh, field.components, w.values(0));
-      field.hasStartValue = true;
       continue;
     }
     // Each sample arrives straight in its waveform slot: no copy of large fields.
     for (int i = 0; i < count; ++i) {
       const std::span<double> slot =
           times[i] <= 0.0 ? (w.keepStartOnly(), w.values(0)) : w.appendSlot(times[i]);
+      // Without initial data the first window starts from zero, as in preCICE (the start
+      // sample keeps the zeros it was allocated with).
       channel.receiveSample(field.mesh, field.components, slot);
-      if (!field.hasStartValue) {
-        // No initial data: extrapolate the first sample back to the window start.
-        if (slot.data() != w.values(0).data())
-          std::copy(slot.begin(), slot.end(), w.values(0).begin());
-        field.hasStartValue = true;
-      }
     }
   }
 }
@@ -91,7 +86,6 @@ void CouplingScheme::sendInitialFields(Peer& peer) {
   for (auto& field : peer.sends)
     if (field.initialize) {
       sendSamples(*peer.channel, field, 0);
-      field.hasStartValue = true;
     }
 }
 
@@ -104,7 +98,6 @@ void CouplingScheme::receiveInitialFields(Peer& peer) {
                     "' from '" + peer.name + "'");
       field.waveform->keepStartOnly();
       peer.channel->receiveSample(field.mesh, field.components, field.waveform->values(0));
-      field.hasStartValue = true;
     }
 }
 

@@ -63,30 +63,59 @@ Exporter::Exporter(std::string participant, const config::ParticipantConfig& con
 
 Exporter::~Exporter() = default;
 
-void Exporter::write(int window, int iteration, double time, bool windowComplete,
+void Exporter::writeInitial(const std::vector<MeshView>& meshes) {
+  for (std::size_t e = 0; e < exports_.size(); ++e)
+    writeAll(e, "init", 0.0, meshes);
+  if (!watchPoints_.empty())
+    writeWatchPoints(0.0, meshes);
+}
+
+void Exporter::write(int window, int /*iteration*/, double time, bool windowComplete,
                      const std::vector<MeshView>& meshes) {
-  for (const auto& e : exports_) {
-    const bool due = e.everyIteration || (windowComplete && window % e.everyNTimeWindows == 0);
-    if (!due)
-      continue;
-    for (const auto& view : meshes) {
-      std::string stem = e.directory + "/" + participant_ + "-" + view.mesh->name() + ".dt" +
-                         std::to_string(window);
-      if (e.everyIteration)
-        stem += ".it" + std::to_string(iteration);
-      stem += piece_;
-      if (e.type == "vtu")
-        writeVtu(stem + ".vtu", view);
-      else if (e.type == "vtk")
-        writeVtk(stem + ".vtk", view);
-      else if (e.type == "vtp")
-        writeVtp(stem + ".vtp", view);
-      else
-        writeCsv(stem + ".csv", view);
-    }
+  ++iterationExports_;
+  for (std::size_t e = 0; e < exports_.size(); ++e) {
+    const config::ExportConfig& c = exports_[e];
+    if (c.everyIteration)
+      writeAll(e, "it" + std::to_string(iterationExports_), time, meshes);
+    else if (windowComplete && window % c.everyNTimeWindows == 0)
+      writeAll(e, "dt" + std::to_string(window), time, meshes);
   }
   if (windowComplete && !watchPoints_.empty())
     writeWatchPoints(time, meshes);
+}
+
+void Exporter::writeAll(std::size_t exportIndex, const std::string& index, double time,
+                        const std::vector<MeshView>& meshes) {
+  const config::ExportConfig& e = exports_[exportIndex];
+  for (const auto& view : meshes) {
+    const std::string stem = view.mesh->name() + "-" + participant_;
+    const std::string file = stem + "." + index + piece_ + "." + e.type;
+    const std::string path = e.directory + "/" + file;
+    if (e.type == "vtu")
+      writeVtu(path, view);
+    else if (e.type == "vtk")
+      writeVtk(path, view);
+    else if (e.type == "vtp")
+      writeVtp(path, view);
+    else
+      writeCsv(path, view);
+    if (e.type == "csv") // ParaView reads no CSV series
+      continue;
+    auto& files = series_[{exportIndex, view.mesh->name()}];
+    files.emplace_back(file, time);
+    writeSeries(e.directory + "/" + stem + piece_ + "." + e.type + ".series", files);
+  }
+}
+
+// ParaView's file-series format (JSON): the files in order with their times.
+void Exporter::writeSeries(const std::string& path,
+                           const std::vector<std::pair<std::string, double>>& files) const {
+  std::ofstream out = openFile(path);
+  out << "{ \"file-series-version\" : \"1.0\", \"files\" : [";
+  for (std::size_t i = 0; i < files.size(); ++i)
+    out << (i ? "," : "") << " { \"name\" : \"" << files[i].first
+        << "\", \"time\" : " << files[i].second << " }";
+  out << " ] }\n";
 }
 
 void Exporter::writeVtu(const std::string& path, const MeshView& view) const {
@@ -231,7 +260,9 @@ void Exporter::writeCsv(const std::string& path, const MeshView& view) const {
 }
 
 // Watch points report the values at the mesh vertex nearest to the requested coordinate
-// (preCICE interpolates within elements; nearest vertex needs no connectivity).
+// (preCICE interpolates within elements; nearest vertex needs no connectivity), in preCICE's file
+// precice-<participant>-watchpoint-<name>.log: Time, the point's coordinates, then every data
+// of its mesh (vector components numbered), one row at initialize and one per window.
 void Exporter::writeWatchPoints(double time, const std::vector<MeshView>& meshes) {
   if (watchFiles_.empty()) {
     for (const auto& w : watchPoints_) {
@@ -243,26 +274,28 @@ void Exporter::writeWatchPoints(double time, const std::vector<MeshView>& meshes
         throw Error("watch-point '" + w.name + "': participant '" + participant_ +
                     "' has no mesh '" + w.mesh + "'");
       watchVertex_.push_back(mesh::VertexTree(*view->mesh).nearest(w.coordinate.data()));
-      auto file = std::make_unique<std::ofstream>(participant_ + "-watchpoint-" + w.name + ".log");
-      *file << std::setprecision(12) << "Time";
+      std::vector<std::string> columns{"Time"};
+      for (int k = 0; k < view->mesh->dimensions(); ++k)
+        columns.push_back("Coordinate" + std::to_string(k));
       for (const auto& f : view->fields)
         for (int k = 0; k < f.components; ++k)
-          *file << "  " << f.name << (f.components > 1 ? std::to_string(k) : "");
-      *file << '\n';
-      watchFiles_.push_back(std::move(file));
+          columns.push_back(f.name + (f.components > 1 ? std::to_string(k) : ""));
+      watchFiles_.emplace_back("precice-" + participant_ + "-watchpoint-" + w.name + ".log",
+                               columns);
     }
   }
   for (std::size_t i = 0; i < watchPoints_.size(); ++i) {
     for (const auto& m : meshes) {
       if (m.mesh->name() != watchPoints_[i].mesh)
         continue;
-      std::ofstream& out = *watchFiles_[i];
-      out << time;
+      utils::TextTable& out = watchFiles_[i];
+      out.real(time);
+      for (double x : m.mesh->vertex(watchVertex_[i]))
+        out.real(x);
       for (const auto& f : m.fields)
         for (int k = 0; k < f.components; ++k)
-          out << "  " << f.values[static_cast<std::size_t>(watchVertex_[i]) * f.components + k];
-      out << '\n';
-      out.flush();
+          out.real(f.values[static_cast<std::size_t>(watchVertex_[i]) * f.components + k]);
+      out.endRow();
     }
   }
 }

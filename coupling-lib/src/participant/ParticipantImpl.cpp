@@ -157,6 +157,12 @@ void ParticipantImpl::initialize() {
   else
     mode_ = std::make_unique<GatherScatterMode>(*this);
   mode_->initialize();
+  if (distribution_.isPrimary())
+    for (auto& scheme : schemeStates_)
+      scheme->writeIterationLogs();
+  // Exports are written where the window ends run: the primary, or every rank point-to-point.
+  if (exporter_->active() && (pointToPoint_ || distribution_.isPrimary()))
+    exporter_->writeInitial(meshViews());
   state_ = State::Initialized;
   std::string partners;
   for (const SchemeLink& link : links_)
@@ -290,18 +296,23 @@ void ParticipantImpl::completeWindowHere() {
   pullReadData();
   if (exporter_->active()) {
     auto exportScope = profiler_.scope("export");
-    std::vector<exporting::MeshView> views;
-    for (const auto& [meshName, state] : meshes_) {
-      exporting::MeshView view{&state.mesh, {}};
-      for (const auto& [dataName, f] : state.fields)
-        if (f.waveform.valueCount() == state.mesh.vertexCount() * f.components)
-          view.fields.push_back(
-              {dataName, f.components,
-               f.isWritten ? std::span<const double>(f.written) : f.waveform.last()});
-      views.push_back(std::move(view));
-    }
-    exporter_->write(window, iteration, windowEndTime, schemes_.isTimeWindowComplete(), views);
+    exporter_->write(window, iteration, windowEndTime, schemes_.isTimeWindowComplete(),
+                     meshViews());
   }
+}
+
+std::vector<exporting::MeshView> ParticipantImpl::meshViews() const {
+  std::vector<exporting::MeshView> views;
+  for (const auto& [meshName, state] : meshes_) {
+    exporting::MeshView view{&state.mesh, {}};
+    for (const auto& [dataName, f] : state.fields)
+      if (f.waveform.valueCount() == state.mesh.vertexCount() * f.components)
+        view.fields.push_back(
+            {dataName, f.components,
+             f.isWritten ? std::span<const double>(f.written) : f.waveform.last()});
+    views.push_back(std::move(view));
+  }
+  return views;
 }
 
 void ParticipantImpl::finalize() {

@@ -163,6 +163,8 @@ private:
   /// Runs the scheme's window end, maps the received data and exports — on the primary, or on
   /// every rank in point-to-point mode.
   void completeWindowHere();
+  /// Every mesh with its current data (written values, or the last received sample), for export.
+  std::vector<exporting::MeshView> meshViews() const;
   /// `wholes` (point-to-point mode): the whole provided meshes to send, with rank counts.
   void exchangeMeshes(MeshCopies* wholes = nullptr);
   void exchangeMeshes(SchemeLink& link, MeshCopies* wholes);

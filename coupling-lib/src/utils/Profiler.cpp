@@ -13,15 +13,23 @@ namespace tether::utils {
 Profiler::Profiler(std::string participant, int rank, int size)
     : participant_(std::move(participant)), rank_(rank), size_(size) {}
 
+Profiler::~Profiler() = default;
+
 void Profiler::configure(const config::ProfilingConfig& config) {
   mode_ = config.mode;
   directory_ = config.directory;
   flushEvery_ = config.flushEvery;
+  trace_.reset();
+  if (enabled())
+    trace_ =
+        std::make_unique<EventTrace>(directory_, participant_, rank_, size_, mode_, flushEvery_);
 }
 
 void Profiler::start(const std::string& name, bool fundamental) {
   const bool recorded = mode_ == "all" || (mode_ == "fundamental" && fundamental);
   stack_.push_back({name, recorded, Clock::now()});
+  if (recorded && trace_)
+    trace_->begin(name);
 }
 
 void Profiler::stop() {
@@ -31,6 +39,8 @@ void Profiler::stop() {
   stack_.pop_back();
   if (!open.recorded)
     return;
+  if (trace_)
+    trace_->end(open.name);
   const double seconds = std::chrono::duration<double>(Clock::now() - open.begin).count();
   Statistics& s = statistics_[open.name];
   ++s.count;
@@ -46,6 +56,8 @@ void Profiler::stop() {
 std::string Profiler::write() const {
   if (!enabled())
     return {};
+  if (trace_)
+    trace_->flush();
   const std::filesystem::path dir = std::filesystem::path(directory_) / "tether-profiling";
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

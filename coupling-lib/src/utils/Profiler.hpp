@@ -1,11 +1,14 @@
 #pragma once
 // <profiling mode="off|fundamental|all" directory flush-every>: timed sections per participant,
 // written as JSON to <directory>/tether-profiling/<participant>-<rank>-<size>.json every
-// flush-every finished sections and at finalize, so a crash loses at most flush-every records.
+// flush-every finished sections and at finalize, so a crash loses at most flush-every records;
+// and every section's begin and end in preCICE's event format (EventTrace), for its tools.
 #include "config/Configuration.hpp"
+#include "utils/EventTrace.hpp"
 
 #include <chrono>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +17,7 @@ namespace tether::utils {
 class Profiler {
 public:
   Profiler(std::string participant, int rank, int size);
+  ~Profiler();
 
   void configure(const config::ProfilingConfig& config);
   /// Fundamental sections (initialize, advance, finalize, user sections) are recorded in mode
@@ -63,6 +67,7 @@ private:
   long sinceFlush_ = 0;
   std::vector<Open> stack_;
   std::map<std::string, Statistics> statistics_;
+  std::unique_ptr<EventTrace> trace_; // opened by configure() unless the mode is "off"
 };
 
 } // namespace tether::utils

@@ -1,6 +1,6 @@
 // IQN-ILS: convergence on linear problems, comparison with relaxation, reuse, filters, zero size.
 #include "LinearProblems.hpp"
-#include "acceleration/IQNILSAcceleration.hpp"
+#include "acceleration/QuasiNewtonAcceleration.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,16 +29,6 @@ AccelerationConfig iqnConfig(int reused = 0, FilterType filter = FilterType::QR2
   config.preconditioner = preconditioner;
   return config;
 }
-
-struct Linear {
-  Eigen::MatrixXd A;
-  Eigen::VectorXd b;
-  Eigen::VectorXd operator()(const Eigen::VectorXd& x) const { return A * x + b; }
-  Eigen::VectorXd solution() const {
-    const int n = static_cast<int>(b.size());
-    return (Eigen::MatrixXd::Identity(n, n) - A).partialPivLu().solve(b);
-  }
-};
 
 bool allFinite(const std::vector<double>& v) {
   for (double d : v) {
@@ -135,7 +125,10 @@ TEST(IQNILS, ReusingTimeWindowsSavesIterations) {
   ::testing::Test::RecordProperty("totalNoReuse", without);
   ::testing::Test::RecordProperty("totalReuse4", with);
   EXPECT_LT(with, without);
-  EXPECT_LT(reuse.back(), noReuse.back());
+  // Without reuse the last window's columns still serve the first iteration (preCICE), so late
+  // windows of a slowly drifting load need the minimum of 2 evaluations either way.
+  EXPECT_LE(reuse.back(), noReuse.back());
+  EXPECT_LT(reuse[1], noReuse[1]);
 }
 
 TEST(IQNILS, ReuseKeepsOnlyTheLastWindows) {
@@ -150,9 +143,12 @@ TEST(IQNILS, ReuseKeepsOnlyTheLastWindows) {
       acc.performAcceleration(values, x, k);
       x = values;
     }
-    EXPECT_EQ(acc.usedColumns(), 2 * std::min(window + 1, 3)) << window;
-    acc.iterationsConverged();
-    EXPECT_EQ(acc.usedColumns(), 2 * std::min(window + 1, 2)) << window;
+    EXPECT_EQ(acc.usedColumns(), 3 * std::min(window, 2) + 2) << window;
+    // The converged iterate adds the window's third column (as in preCICE); two windows stay.
+    Eigen::Map<Eigen::VectorXd>(values.data(), 10) =
+        h(Eigen::Map<Eigen::VectorXd>(x.data(), 10)) + randomVector(10, 1000 + window);
+    acc.iterationsConverged(values, x);
+    EXPECT_EQ(acc.usedColumns(), 3 * std::min(window + 1, 2)) << window;
   }
   config.timeWindowsReused = 0;
   IQNILSAcceleration noReuse(config, oneBlock(10));
@@ -160,7 +156,11 @@ TEST(IQNILS, ReuseKeepsOnlyTheLastWindows) {
   values[0] += 1.0;
   noReuse.performAcceleration(values, x, 2);
   EXPECT_EQ(noReuse.usedColumns(), 1);
-  noReuse.iterationsConverged();
+  values[1] += 1.0;
+  noReuse.iterationsConverged(values, x);
+  // Kept for the next window's first iteration only (preCICE), then cleared.
+  EXPECT_EQ(noReuse.usedColumns(), 2);
+  noReuse.performAcceleration(values, x, 1);
   EXPECT_EQ(noReuse.usedColumns(), 0);
 }
 
@@ -213,7 +213,7 @@ TEST_P(Filters, RemoveLinearlyDependentColumns) {
 
 static std::string
 filterName(const ::testing::TestParamInfo<std::tuple<FilterType, PreconditionerType>>& info) {
-  const char* filters[] = {"None", "QR1", "QR2"};
+  const char* filters[] = {"None", "QR1", "QR1Absolute", "QR2", "QR3"};
   const bool sum = std::get<1>(info.param) == PreconditionerType::ResidualSum;
   return std::string(filters[static_cast<int>(std::get<0>(info.param))]) +
          (sum ? "_ResidualSum" : "_Constant");
@@ -221,7 +221,7 @@ filterName(const ::testing::TestParamInfo<std::tuple<FilterType, PreconditionerT
 
 INSTANTIATE_TEST_SUITE_P(IQNILS, Filters,
                          ::testing::Combine(::testing::Values(FilterType::None, FilterType::QR1,
-                                                              FilterType::QR2),
+                                                              FilterType::QR2, FilterType::QR3),
                                             ::testing::Values(PreconditionerType::Constant,
                                                               PreconditionerType::ResidualSum)),
                          filterName);
@@ -246,8 +246,9 @@ TEST(IQNILS, EnforceInitialRelaxationInEveryWindow) {
   acc.performAcceleration(values, x, 1);
   values = {3.0, 1.0};
   acc.performAcceleration(values, x, 2);
-  acc.iterationsConverged();
-  ASSERT_EQ(acc.usedColumns(), 1);
+  values = {2.0, 5.0};
+  acc.iterationsConverged(values, x);
+  ASSERT_EQ(acc.usedColumns(), 2);
   values = {4.0, -2.0};
   acc.performAcceleration(values, x, 1);
   EXPECT_DOUBLE_EQ(values[0], 2.0);
@@ -267,7 +268,7 @@ TEST(IQNILS, ZeroSizeDataDoesNotCrash) {
         for (int k = 1; k <= 3; ++k) {
           acc->performAcceleration(values, previous, k);
         }
-        acc->iterationsConverged();
+        acc->iterationsConverged(values, previous);
       }
       EXPECT_EQ(acc->usedColumns(), 0);
     }
@@ -280,4 +281,29 @@ TEST(IQNILS, ZeroSizeDataDoesNotCrash) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(4);
   EXPECT_LE(solveWindow(*acc, h, x, blocks, 1e-12, 20), 6);
   EXPECT_LE((x - h.solution()).norm(), 1e-9 * h.solution().norm());
+}
+
+// Two nearly parallel residual differences, dr = (1, 0, 0) and (1, 1e-6, 0), times `scale`: every
+// filter deletes the older one, except QR1-absolute once the scale lifts |R_11| above its limit.
+TEST(IQNILS, FiltersDeleteTheOlderOfTwoNearlyParallelColumns) {
+  for (double scale : {1.0, 1e6}) {
+    for (auto filter :
+         {FilterType::QR1, FilterType::QR1Absolute, FilterType::QR2, FilterType::QR3}) {
+      auto config = iqnConfig(0, filter, PreconditionerType::Constant);
+      config.filterLimit = 1e-3;
+      IQNILSAcceleration acc(config, oneBlock(3));
+      const std::vector<double> zero(3, 0.0);
+      int k = 0;
+      for (const std::vector<double>& r :
+           {std::vector<double>{1.0, 1.0, 1.0}, {2.0, 1.0, 1.0}, {3.0, 1.0 + 1e-6, 1.0}}) {
+        std::vector<double> values = r;
+        for (double& v : values)
+          v *= scale;
+        acc.performAcceleration(values, zero, ++k);
+      }
+      const bool keeps = filter == FilterType::QR1Absolute && scale > 1.0;
+      EXPECT_EQ(acc.usedColumns(), keeps ? 2 : 1) << static_cast<int>(filter) << " " << scale;
+      EXPECT_EQ(acc.columns()->deleted, keeps ? 0 : 1);
+    }
+  }
 }

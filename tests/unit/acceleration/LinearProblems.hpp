@@ -38,6 +38,17 @@ inline Eigen::VectorXd randomVector(int n, unsigned seed) {
   return v;
 }
 
+/// H(x) = A x + b and its fixed point.
+struct Linear {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  Eigen::VectorXd operator()(const Eigen::VectorXd& x) const { return A * x + b; }
+  Eigen::VectorXd solution() const {
+    const int n = static_cast<int>(b.size());
+    return (Eigen::MatrixXd::Identity(n, n) - A).partialPivLu().solve(b);
+  }
+};
+
 /// Convergence as a coupling scheme would measure it: every block's residual is small
 /// relative to that block of H(x) (relative convergence measure per data).
 inline bool converged(const Eigen::VectorXd& xTilde, const Eigen::VectorXd& x,
@@ -55,18 +66,18 @@ inline bool converged(const Eigen::VectorXd& xTilde, const Eigen::VectorXd& x,
 /// convergence check passes (maxIterations + 1 if it never does); x holds the converged H(x).
 inline int solveWindow(Acceleration& acceleration, const Map& h, Eigen::VectorXd& x,
                        const std::vector<DataBlock>& blocks, double tol, int maxIterations) {
-  for (int k = 1; k <= maxIterations; ++k) {
+  for (int k = 1; k <= maxIterations + 1; ++k) {
     Eigen::VectorXd values = h(x);
-    if (converged(values, x, blocks, tol)) {
+    const std::span<double> out(values.data(), values.size());
+    const std::span<const double> in(x.data(), x.size());
+    if (converged(values, x, blocks, tol) || k > maxIterations) {
+      acceleration.iterationsConverged(out, in);
       x = values;
-      acceleration.iterationsConverged();
       return k;
     }
-    acceleration.performAcceleration(std::span<double>(values.data(), values.size()),
-                                     std::span<const double>(x.data(), x.size()), k);
+    acceleration.performAcceleration(out, in, k);
     x = values;
   }
-  acceleration.iterationsConverged();
   return maxIterations + 1;
 }
 

@@ -1,9 +1,11 @@
 // Preconditioner weights, and IQN-ILS on a coupled problem with badly scaled blocks.
 #include "acceleration/Preconditioner.hpp"
 #include "LinearProblems.hpp"
-#include "acceleration/IQNILSAcceleration.hpp"
+#include "acceleration/QuasiNewtonAcceleration.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <iostream>
 
@@ -51,6 +53,7 @@ TEST(Preconditioner, ValueAndResidual) {
 
 TEST(Preconditioner, ResidualSumAccumulatesAndResetsPerWindow) {
   Preconditioner p(PreconditionerType::ResidualSum, -1, twoScalars);
+  p.setUpdateOnThreshold(false);                  // every iteration
   EXPECT_TRUE(p.update(vec(1, 1), vec(3, 4), 1)); // sums 0.6, 0.8
   EXPECT_DOUBLE_EQ(p.weights()[0], 1.0 / 0.6);
   EXPECT_DOUBLE_EQ(p.weights()[1], 1.0 / 0.8);
@@ -61,6 +64,20 @@ TEST(Preconditioner, ResidualSumAccumulatesAndResetsPerWindow) {
   EXPECT_TRUE(p.update(vec(1, 1), vec(4, 3), 1)); // new window: sums 0.8, 0.6
   EXPECT_DOUBLE_EQ(p.weights()[0], 1.0 / 0.8);
   EXPECT_DOUBLE_EQ(p.weights()[1], 1.0 / 0.6);
+}
+
+// preCICE's default: after the first window the weights follow the sums only once some sum has
+// moved by more than a factor of 10 since the weights were last set.
+TEST(Preconditioner, ResidualSumUpdatesOnThresholdAfterTheFirstWindow) {
+  Preconditioner p(PreconditionerType::ResidualSum, -1, twoScalars);
+  EXPECT_TRUE(p.update(vec(1, 1), vec(3, 4), 1)); // first window: always, sums 0.6, 0.8
+  p.windowCompleted();
+  EXPECT_FALSE(p.update(vec(1, 1), vec(4, 3), 1)); // sums 0.8, 0.6: within 10x, kept
+  EXPECT_DOUBLE_EQ(p.weights()[0], 1.0 / 0.6);
+  p.windowCompleted();
+  EXPECT_TRUE(p.update(vec(1, 1), vec(1, 100), 1)); // sums 0.01, 1.0: block 0 moved 60x
+  EXPECT_DOUBLE_EQ(p.weights()[0], 1.0 / (1.0 / std::sqrt(10001.0)));
+  EXPECT_DOUBLE_EQ(p.weights()[1], 1.0 / (100.0 / std::sqrt(10001.0)));
 }
 
 TEST(Preconditioner, FreezeAfter) {

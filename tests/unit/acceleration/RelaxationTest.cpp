@@ -51,7 +51,7 @@ TEST(ConstantRelaxation, RejectsWrongSizesAndFactors) {
 // Scalar x = a x + b: Aitken is the secant method, exact after its second step.
 TEST(Aitken, HandExampleScalar) {
   const double a = -0.9, b = 1.0, omega0 = 0.5;
-  AitkenAcceleration acc(omega0, 1);
+  AitkenAcceleration acc(omega0, 1, 1);
   double x = 0.0;
   double values = a * x + b; // x~_0 = 1, r_0 = 1
   acc.performAcceleration({&values, 1}, {&x, 1}, 1);
@@ -66,7 +66,7 @@ TEST(Aitken, HandExampleScalar) {
 }
 
 TEST(Aitken, HandExampleVectorAndWindowReset) {
-  AitkenAcceleration acc(0.5, 2);
+  AitkenAcceleration acc(0.5, 2, 2);
   std::vector<double> x = {0.0, 0.0};
   std::vector<double> values = {1.0, 2.0}; // r_0 = (1, 2)
   acc.performAcceleration(values, x, 1);
@@ -77,15 +77,19 @@ TEST(Aitken, HandExampleVectorAndWindowReset) {
   EXPECT_NEAR(acc.omega(), expected, 1e-15);
   EXPECT_NEAR(values[0], 10.0 + expected * 0.5, 1e-14);
   EXPECT_NEAR(values[1], 10.0 - expected, 1e-14);
-  acc.iterationsConverged();
+  acc.iterationsConverged(values, x);
   values = {1.0, 1.0};
   x = {0.0, 0.0};
   acc.performAcceleration(values, x, 1);
-  EXPECT_EQ(acc.omega(), 0.5); // reset to the initial relaxation in every window
+  // preCICE: the last window's factor, its sign kept and its size at most the initial one.
+  EXPECT_EQ(acc.omega(), std::copysign(std::min(0.5, std::abs(expected)), expected));
+  acc.iterationsConverged(values, x);
+  acc.performAcceleration(values, x, 1);
+  EXPECT_EQ(acc.omega(), std::copysign(std::min(0.5, std::abs(expected)), expected));
 }
 
 TEST(Aitken, RepeatedIterateKeepsOmegaFinite) {
-  AitkenAcceleration acc(0.3, 2);
+  AitkenAcceleration acc(0.3, 2, 2);
   for (int k = 1; k <= 3; ++k) {
     std::vector<double> x = {1.0, 1.0}, values = {2.0, 3.0};
     acc.performAcceleration(values, x, k);

@@ -1,5 +1,4 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 47 expect: "<acceleration:IQN-IMVJ>: <acceleration:IQN-IMVJ> is not supported yet" -->
 <precice-configuration experimental="false">
   <log enabled="true">
     <sink type="file" output="tether.log" filter="%Severity% > info" format="%Message%" enabled="false" />
@@ -44,14 +43,12 @@
     <exchange data="Displacement" mesh="Solid-Mesh" from="Solid" to="Fluid" initialize="true" substeps="false" />
     <relative-convergence-measure data="Displacement" mesh="Solid-Mesh" limit="1e-4" />
     <absolute-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-2" strict="true" />
-    <acceleration:IQN-IMVJ>
-      <data name="Displacement" mesh="Solid-Mesh" scaling="2" />
+    <acceleration:IQN-IMVJ always-build-jacobian="false" reduced-time-grid="true">
+      <data name="Displacement" mesh="Solid-Mesh" />
       <data name="Force" mesh="Solid-Mesh" />
-      <preconditioner type="value" freeze-after="10" />
-      <filter type="QR1" limit="1e-6" />
-      <initial-relaxation value="0.1" enforce="true" />
-      <max-used-iterations value="30" />
-      <time-windows-reused value="5" />
+      <preconditioner type="residual-sum" update-on-threshold="false" />
+      <filter type="QR3" limit="1e-3" />
+      <imvj-restart-mode type="RS-SVD" chunk-size="4" truncation-threshold="1e-5" />
     </acceleration:IQN-IMVJ>
   </coupling-scheme:parallel-implicit>
 </precice-configuration>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect-line: 51 expect: "filter type "QR3" is not supported yet" -->
+<!-- expect-line: 52 expect: "imvj-restart-mode type="RS-LS" is not supported yet" -->
 <precice-configuration experimental="false">
   <log enabled="true">
     <sink type="file" output="tether.log" filter="%Severity% > info" format="%Message%" enabled="false" />
@@ -44,14 +44,12 @@
     <exchange data="Displacement" mesh="Solid-Mesh" from="Solid" to="Fluid" initialize="true" substeps="false" />
     <relative-convergence-measure data="Displacement" mesh="Solid-Mesh" limit="1e-4" />
     <absolute-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-2" strict="true" />
-    <acceleration:IQN-ILS>
-      <data name="Displacement" mesh="Solid-Mesh" scaling="2" />
+    <acceleration:IQN-IMVJ always-build-jacobian="false" reduced-time-grid="true">
+      <data name="Displacement" mesh="Solid-Mesh" />
       <data name="Force" mesh="Solid-Mesh" />
-      <preconditioner type="value" freeze-after="10" />
-      <filter type="QR3" limit="1e-6" />
-      <initial-relaxation value="0.1" enforce="true" />
-      <max-used-iterations value="30" />
-      <time-windows-reused value="5" />
-    </acceleration:IQN-ILS>
+      <preconditioner type="residual-sum" update-on-threshold="false" />
+      <filter type="QR3" limit="1e-3" />
+      <imvj-restart-mode type="RS-LS" reused-time-windows-at-restart="4" />
+    </acceleration:IQN-IMVJ>
   </coupling-scheme:parallel-implicit>
 </precice-configuration>

@@ -272,8 +272,18 @@ bool CouplingScheme::measureAndAccelerate() {
   for (std::size_t i = 0; i < measures_.size(); ++i) {
     ConvergenceMeasure& m = measures_[i];
     CouplingData* d = find(m.config().data, m.config().mesh);
-    const bool ok =
-        m.measure(d->previousIteration, std::as_const(*d->waveform).last(), measureProducts_[i]);
+    // preCICE stores the first previous iterate after the participant's own initial data but
+    // before the partner's: in the very first iteration received data are measured against
+    // zero, initialized or not.
+    const bool received = std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
+      return std::any_of(p.receives.begin(), p.receives.end(),
+                         [&](const CouplingData& r) { return &r == d; });
+    });
+    const bool first = windows_.window() == 1 && iteration_ == 1 && received;
+    if (first)
+      zeros_.assign(d->previousIteration.size(), 0.0);
+    const bool ok = m.measure(first ? zeros_ : d->previousIteration,
+                              std::as_const(*d->waveform).last(), measureProducts_[i]);
     allConverged = allConverged && ok;
     oneSuffices = oneSuffices || (ok && m.config().suffices);
     report += (report.empty() ? "" : "; ") + m.describe();

@@ -117,6 +117,7 @@ private:
   std::vector<CouplingData*> accelerated_;
   std::vector<double> accelerationValues_, accelerationPrevious_; // reused buffers
   std::vector<double> messageBuffer_; // reused for every field message sent or received
+  std::vector<double> zeros_;         // the first measurement's previous iterate
   int iteration_ = 1;
   int totalIterations_ = 0;
   std::unique_ptr<IterationLogs> logs_;

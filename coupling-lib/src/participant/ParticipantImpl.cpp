@@ -162,7 +162,7 @@ void ParticipantImpl::initialize() {
       scheme->writeIterationLogs();
   // Exports are written where the window ends run: the primary, or every rank point-to-point.
   if (exporter_->active() && (pointToPoint_ || distribution_.isPrimary()))
-    exporter_->writeInitial(meshViews());
+    exporter_->writeInitial(meshViews(true));
   state_ = State::Initialized;
   std::string partners;
   for (const SchemeLink& link : links_)
@@ -296,20 +296,21 @@ void ParticipantImpl::completeWindowHere() {
   pullReadData();
   if (exporter_->active()) {
     auto exportScope = profiler_.scope("export");
-    exporter_->write(window, iteration, windowEndTime, schemes_.isTimeWindowComplete(),
-                     meshViews());
+    const bool complete = schemes_.isTimeWindowComplete();
+    exporter_->write(window, iteration, windowEndTime, complete, meshViews(complete));
   }
 }
 
-std::vector<exporting::MeshView> ParticipantImpl::meshViews() const {
+std::vector<exporting::MeshView> ParticipantImpl::meshViews(bool atWindowStart) const {
   std::vector<exporting::MeshView> views;
   for (const auto& [meshName, state] : meshes_) {
     exporting::MeshView view{&state.mesh, {}};
     for (const auto& [dataName, f] : state.fields)
       if (f.waveform.valueCount() == state.mesh.vertexCount() * f.components)
-        view.fields.push_back(
-            {dataName, f.components,
-             f.isWritten ? std::span<const double>(f.written) : f.waveform.last()});
+        view.fields.push_back({dataName, f.components,
+                               f.isWritten     ? std::span<const double>(f.written)
+                               : atWindowStart ? f.waveform.values(0)
+                                               : f.waveform.last()});
     views.push_back(std::move(view));
   }
   return views;

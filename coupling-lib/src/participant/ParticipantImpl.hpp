@@ -163,8 +163,11 @@ private:
   /// Runs the scheme's window end, maps the received data and exports — on the primary, or on
   /// every rank in point-to-point mode.
   void completeWindowHere();
-  /// Every mesh with its current data (written values, or the last received sample), for export.
-  std::vector<exporting::MeshView> meshViews() const;
+  /// Every mesh with its current data, for export: the written values, and of the other data
+  /// the last sample — or, `atWindowStart` (at initialize, and when a window has just completed,
+  /// so a partner may already have sent the next window's first iterate), the window's start
+  /// sample, which is then the value at the export's time.
+  std::vector<exporting::MeshView> meshViews(bool atWindowStart) const;
   /// `wholes` (point-to-point mode): the whole provided meshes to send, with rank counts.
   void exchangeMeshes(MeshCopies* wholes = nullptr);
   void exchangeMeshes(SchemeLink& link, MeshCopies* wholes);

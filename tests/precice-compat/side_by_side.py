@@ -2,10 +2,13 @@
 """Runs preCICE's own tutorial solvers once on preCICE and once on Tether's compatibility layer,
 with the tutorials' configurations unchanged, and compares every file the runs write.
 
-    side_by_side.py --precice PREFIX --tutorials DIR --tether-build BUILD --workdir DIR [CASE...]
+    side_by_side.py --precice PREFIX --tutorials DIR --tether-build BUILD --workdir DIR
+                    [--pyprecice DIR] [CASE...]
 
 PREFIX is a preCICE installation (PREFIX/lib/cmake/precice), DIR a checkout of
-github.com/precice/tutorials, BUILD Tether's build folder. Each case's solvers are built twice
+github.com/precice/tutorials, BUILD Tether's build folder; --pyprecice a folder with preCICE's
+Python bindings built against PREFIX (`import precice`) enables the Python solvers' cases, which
+run on Tether through the `precice` alias package of build/python/precice-compat. Each case's solvers are built twice
 (find_package(precice) finds preCICE, then adapters/precice-compat) and run pairwise in the case
 folder. Compared: the iterations of every window (precice-*-iterations.log), the convergence
 residuals (precice-*-convergence.log) up to the first window whose iterations differ, the watch
@@ -26,6 +29,7 @@ import subprocess
 import sys
 import time
 
+PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 ELASTIC_TUBE = [
     ("fluid-cpp", ["./build/FluidSolver", "../precice-config.xml"]),
     ("solid-cpp", ["./build/SolidSolver", "../precice-config.xml"]),
@@ -45,8 +49,29 @@ def with_imvj(restart):
     return transform
 
 
+ELASTIC_TUBE_PYTHON = [
+    ("fluid-python", [PYTHON, "./FluidSolver.py", "../precice-config.xml"]),
+    ("solid-python", [PYTHON, "./SolidSolver.py", "../precice-config.xml"]),
+]
+ELASTIC_TUBE_MIXED = [ELASTIC_TUBE[0], ELASTIC_TUBE_PYTHON[1]]
+OSCILLATOR = [
+    ("mass-left-python", [PYTHON, "../solver-python/oscillator.py", "Mass-Left"]),
+    ("mass-right-python", [PYTHON, "../solver-python/oscillator.py", "Mass-Right"]),
+]
+RESONANT_CIRCUIT = [
+    ("capacitor-python", [PYTHON, "capacitor.py"]),
+    ("coil-python", [PYTHON, "coil.py"]),
+]
+PYTHON_CASES = {"elastic-tube-1d-python", "elastic-tube-1d-mixed", "oscillator",
+                "oscillator-overlap", "resonant-circuit"}
+
 # case: (tutorial folder, [(participant folder, command)], configuration variant or None)
 CASES = {
+    "elastic-tube-1d-python": ("elastic-tube-1d", ELASTIC_TUBE_PYTHON, None),
+    "elastic-tube-1d-mixed": ("elastic-tube-1d", ELASTIC_TUBE_MIXED, None),
+    "oscillator": ("oscillator", OSCILLATOR, None),
+    "oscillator-overlap": ("oscillator-overlap", OSCILLATOR, None),
+    "resonant-circuit": ("resonant-circuit", RESONANT_CIRCUIT, None),
     "elastic-tube-1d": ("elastic-tube-1d", ELASTIC_TUBE, None),
     "elastic-tube-1d-imvj-rs-svd": ("elastic-tube-1d", ELASTIC_TUBE, with_imvj("")),
     "elastic-tube-1d-imvj-no-restart": (
@@ -76,7 +101,8 @@ def run_case(name, tutorials, workdir, backend, package_dir, env, build_type):
         with open(config, "w") as f:
             f.write(xml)
     for folder, _ in participants:
-        build(os.path.join(case, folder), package_dir, env, build_type)
+        if os.path.exists(os.path.join(case, folder, "CMakeLists.txt")):
+            build(os.path.join(case, folder), package_dir, env, build_type)
     start = time.time()
     processes = []
     for folder, command in participants:
@@ -183,6 +209,7 @@ def main():
     parser.add_argument("--tutorials", required=True, help="precice/tutorials checkout")
     parser.add_argument("--tether-build", required=True, help="Tether's build folder")
     parser.add_argument("--workdir", required=True)
+    parser.add_argument("--pyprecice", help="preCICE's Python bindings (a folder to import from)")
     parser.add_argument("--corpus-only", action="store_true",
                         help="only run every tutorial configuration through tether validate")
     parser.add_argument("cases", nargs="*", default=sorted(CASES))
@@ -193,11 +220,16 @@ def main():
     precice_env = dict(os.environ)
     precice_env["LD_LIBRARY_PATH"] = os.path.join(args.precice, "lib") + ":" + \
         precice_env.get("LD_LIBRARY_PATH", "")
+    tether_env = dict(os.environ)
+    build_dir = os.path.abspath(args.tether_build)
+    tether_env["PYTHONPATH"] = os.path.join(build_dir, "python") + ":" + os.path.join(
+        build_dir, "python", "precice-compat")
+    if args.pyprecice:
+        precice_env["PYTHONPATH"] = os.path.abspath(args.pyprecice)
     precice_package = os.path.join(args.precice, "lib", "cmake", "precice")
     backends = {
         "precice": (precice_package, precice_env, "Release"),
-        "tether": (os.path.join(os.path.abspath(args.tether_build), "adapters", "precice-compat"),
-                   dict(os.environ), "Release"),
+        "tether": (os.path.join(build_dir, "adapters", "precice-compat"), tether_env, "Release"),
         "precice-debug": (precice_package, precice_env, "Debug"),
     }
     failed = False
@@ -207,6 +239,9 @@ def main():
           "solvers -O0: windows with equal iterations, first differing window |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in args.cases:
+        if name in PYTHON_CASES and not args.pyprecice:
+            print(f"| {name} | skipped: needs --pyprecice |")
+            continue
         folders, times = {}, {}
         for backend, (package, env, build_type) in backends.items():
             folders[backend], times[backend], bad = run_case(name, args.tutorials, args.workdir,

@@ -3,12 +3,13 @@
 with the tutorials' configurations unchanged, and compares every file the runs write.
 
     side_by_side.py --precice PREFIX --tutorials DIR --tether-build BUILD --workdir DIR
-                    [--pyprecice DIR] [CASE...]
+                    [--pyprecice DIR] [--precice-source SRC] [CASE...]
 
 PREFIX is a preCICE installation (PREFIX/lib/cmake/precice), DIR a checkout of
 github.com/precice/tutorials, BUILD Tether's build folder; --pyprecice a folder with preCICE's
 Python bindings built against PREFIX (`import precice`) enables the Python solvers' cases, which
-run on Tether through the `precice` alias package of build/python/precice-compat. Each case's solvers are built twice
+run on Tether through the `precice` alias package of build/python/precice-compat; --precice-source
+preCICE's source tree enables its solverdummies (C++ pair, C with Fortran). Each case's solvers are built twice
 (find_package(precice) finds preCICE, then adapters/precice-compat) and run pairwise in the case
 folder. Compared: the iterations of every window (precice-*-iterations.log), the convergence
 residuals (precice-*-convergence.log) up to the first window whose iterations differ, the watch
@@ -62,11 +63,21 @@ RESONANT_CIRCUIT = [
     ("capacitor-python", [PYTHON, "capacitor.py"]),
     ("coil-python", [PYTHON, "coil.py"]),
 ]
+# preCICE's own solverdummies (its repository's examples/solverdummies, --precice-source): both
+# run in the folder of the configuration, whose sockets meet in the working directory.
+SOLVERDUMMIES_CPP = [(".", ["./cpp/build/solverdummy", "precice-config.xml", "SolverOne"]),
+                     (".", ["./cpp/build/solverdummy", "precice-config.xml", "SolverTwo"])]
+SOLVERDUMMIES_C_FORTRAN = [(".", ["./c/build/solverdummy", "precice-config.xml", "SolverOne"]),
+                           (".", ["./fortran/build/solverdummy", "precice-config.xml",
+                                  "SolverTwo"])]
+SOURCE_CASES = {"solverdummies-cpp": ["cpp"], "solverdummies-c-fortran": ["c", "fortran"]}
 PYTHON_CASES = {"elastic-tube-1d-python", "elastic-tube-1d-mixed", "oscillator",
                 "oscillator-overlap", "resonant-circuit"}
 
 # case: (tutorial folder, [(participant folder, command)], configuration variant or None)
 CASES = {
+    "solverdummies-cpp": ("examples/solverdummies", SOLVERDUMMIES_CPP, None),
+    "solverdummies-c-fortran": ("examples/solverdummies", SOLVERDUMMIES_C_FORTRAN, None),
     "elastic-tube-1d-python": ("elastic-tube-1d", ELASTIC_TUBE_PYTHON, None),
     "elastic-tube-1d-mixed": ("elastic-tube-1d", ELASTIC_TUBE_MIXED, None),
     "oscillator": ("oscillator", OSCILLATOR, None),
@@ -89,24 +100,24 @@ def build(folder, package_dir, env, build_type):
                    stdout=subprocess.DEVNULL, env=env)
 
 
-def run_case(name, tutorials, workdir, backend, package_dir, env, build_type):
+def run_case(name, sources, workdir, backend, package_dir, env, build_type):
     tutorial, participants, variant = CASES[name]
     case = os.path.join(workdir, backend, name)
     shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(os.path.join(tutorials, tutorial), case)
+    shutil.copytree(os.path.join(sources, tutorial), case)
     if variant:
         config = os.path.join(case, "precice-config.xml")
         with open(config) as f:
             xml = variant(f.read())
         with open(config, "w") as f:
             f.write(xml)
-    for folder, _ in participants:
+    for folder in SOURCE_CASES.get(name, [f for f, _ in participants]):
         if os.path.exists(os.path.join(case, folder, "CMakeLists.txt")):
             build(os.path.join(case, folder), package_dir, env, build_type)
     start = time.time()
     processes = []
-    for folder, command in participants:
-        log = open(os.path.join(case, folder, "run.log"), "w")
+    for i, (folder, command) in enumerate(participants):
+        log = open(os.path.join(case, folder, f"run-{i}.log"), "w")
         processes.append(subprocess.Popen(command, cwd=os.path.join(case, folder), stdout=log,
                                           stderr=subprocess.STDOUT, env=env))
     failed = False
@@ -141,7 +152,10 @@ def numbers(path):
 def compare(reference, candidate):
     """Per-case summary of what differs between the two run folders."""
     out = {}
-    iterations = sorted(glob.glob(os.path.join(reference, "*", "precice-*-iterations.log")))
+    def logs(kind):
+        return sorted(glob.glob(os.path.join(reference, "**", f"precice-*-{kind}.log"),
+                                recursive=True))
+    iterations = logs("iterations")
     for ref in iterations:
         mine = ref.replace(reference, candidate, 1)
         a, b = table(ref), table(mine) if os.path.exists(mine) else []
@@ -154,7 +168,7 @@ def compare(reference, candidate):
                     "rows-equal": a == b}
         out["first-difference"] = first if "first-difference" not in out else out[
             "first-difference"]
-    for ref in sorted(glob.glob(os.path.join(reference, "*", "precice-*-convergence.log"))):
+    for ref in logs("convergence"):
         mine = ref.replace(reference, candidate, 1)
         a, b = table(ref), table(mine) if os.path.exists(mine) else []
         # The first iteration whose residuals differ by more than 1e-6 (relative).
@@ -167,7 +181,7 @@ def compare(reference, candidate):
         out[os.path.basename(ref)] = {"apart": apart or "never"}
     others = [f for f in glob.glob(os.path.join(reference, "**", "*"), recursive=True)
               if os.path.isfile(f) and "/build/" not in f and "precice-profiling" not in f
-              and not f.endswith(("-iterations.log", "-convergence.log", "run.log"))
+              and not re.search(r"(-iterations|-convergence|run-\d+)\.log$", f)
               and ("watchpoint" in f or "/output/" in f)]
     worst, files, missing = 0.0, 0, 0
     for ref in others:
@@ -210,6 +224,7 @@ def main():
     parser.add_argument("--tether-build", required=True, help="Tether's build folder")
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--pyprecice", help="preCICE's Python bindings (a folder to import from)")
+    parser.add_argument("--precice-source", help="preCICE's source tree, for its solverdummies")
     parser.add_argument("--corpus-only", action="store_true",
                         help="only run every tutorial configuration through tether validate")
     parser.add_argument("cases", nargs="*", default=sorted(CASES))
@@ -242,12 +257,16 @@ def main():
         if name in PYTHON_CASES and not args.pyprecice:
             print(f"| {name} | skipped: needs --pyprecice |")
             continue
+        if name in SOURCE_CASES and not args.precice_source:
+            print(f"| {name} | skipped: needs --precice-source |")
+            continue
+        sources = args.precice_source if name in SOURCE_CASES else args.tutorials
         folders, times = {}, {}
         for backend, (package, env, build_type) in backends.items():
-            folders[backend], times[backend], bad = run_case(name, args.tutorials, args.workdir,
+            folders[backend], times[backend], bad = run_case(name, sources, args.workdir,
                                                              backend, package, env, build_type)
             if bad:
-                print(f"{name}: the {backend} run failed; see {folders[backend]}/*/run.log",
+                print(f"{name}: the {backend} run failed; see {folders[backend]}/*/run-*.log",
                       file=sys.stderr)
                 failed = True
         summary = compare(folders["precice"], folders["tether"])
@@ -258,7 +277,7 @@ def main():
         measured = [v for k, v in summary.items() if k.endswith("-convergence.log")]
         log = max(logs, key=lambda v: v["total"]) if logs else {}
         residual = ", ".join(m["apart"] for m in measured) or "-"
-        solvers = "+".join(folder for folder, _ in CASES[name][1])
+        solvers = "+".join(SOURCE_CASES.get(name, [folder for folder, _ in CASES[name][1]]))
         print(f"| {name} | {solvers} | {log.get('windows', 0)} | {log.get('total', 0)} / "
               f"{log.get('total-tether', 0)} | {log.get('equal-iterations', 0)} | "
               f"{log.get('first-difference') or 'none'} | {residual} | "

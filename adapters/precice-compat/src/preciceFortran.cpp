@@ -140,6 +140,37 @@ void precicef_set_mesh_tetrahedra_(const char* meshName, const int* size, const 
   tetherc_setMeshTetrahedra(fortranString(meshName, meshNameLength).c_str(), *size, ids);
 }
 
+// preCICE's newer names for the same calls.
+void precicef_set_mesh_vertex_(const char* meshName, const double* coordinates, int* id,
+                               int meshNameLength) {
+  precicef_set_vertex_(meshName, coordinates, id, meshNameLength);
+}
+void precicef_set_mesh_vertices_(const char* meshName, const int* size, double* coordinates,
+                                 int* ids, int meshNameLength) {
+  precicef_set_vertices_(meshName, size, coordinates, ids, meshNameLength);
+}
+void precicef_set_mesh_edge_(const char* meshName, const int* firstVertexID,
+                             const int* secondVertexID, int meshNameLength) {
+  precicef_set_edge_(meshName, firstVertexID, secondVertexID, meshNameLength);
+}
+void precicef_set_mesh_triangle_(const char* meshName, const int* firstVertexID,
+                                 const int* secondVertexID, const int* thirdVertexID,
+                                 int meshNameLength) {
+  precicef_set_triangle_(meshName, firstVertexID, secondVertexID, thirdVertexID, meshNameLength);
+}
+void precicef_set_mesh_quad_(const char* meshName, const int* firstVertexID,
+                             const int* secondVertexID, const int* thirdVertexID,
+                             const int* fourthVertexID, int meshNameLength) {
+  precicef_set_quad_(meshName, firstVertexID, secondVertexID, thirdVertexID, fourthVertexID,
+                     meshNameLength);
+}
+void precicef_set_mesh_tetrahedron_(const char* meshName, const int* firstVertexID,
+                                    const int* secondVertexID, const int* thirdVertexID,
+                                    const int* fourthVertexID, int meshNameLength) {
+  precicef_set_tetrahedron_(meshName, firstVertexID, secondVertexID, thirdVertexID, fourthVertexID,
+                            meshNameLength);
+}
+
 void precicef_requires_initial_data_(int* isRequired) {
   *isRequired = tetherc_requiresInitialData();
 }

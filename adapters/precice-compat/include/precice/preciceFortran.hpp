@@ -70,6 +70,22 @@ PRECICE_API void precicef_set_tetrahedron(const char* meshName, const int* first
 PRECICE_API void precicef_set_tetrahedron_(const char* meshName, const int* firstVertexID,
                                            const int* secondVertexID, const int* thirdVertexID,
                                            const int* fourthVertexID, int meshNameLength);
+// The names of preCICE after 3.4 (the ones above stay, as preCICE keeps them, deprecated).
+PRECICE_API void precicef_set_mesh_vertex_(const char* meshName, const double* coordinates, int* id,
+                                           int meshNameLength);
+PRECICE_API void precicef_set_mesh_vertices_(const char* meshName, const int* size,
+                                             double* coordinates, int* ids, int meshNameLength);
+PRECICE_API void precicef_set_mesh_edge_(const char* meshName, const int* firstVertexID,
+                                         const int* secondVertexID, int meshNameLength);
+PRECICE_API void precicef_set_mesh_triangle_(const char* meshName, const int* firstVertexID,
+                                             const int* secondVertexID, const int* thirdVertexID,
+                                             int meshNameLength);
+PRECICE_API void precicef_set_mesh_quad_(const char* meshName, const int* firstVertexID,
+                                         const int* secondVertexID, const int* thirdVertexID,
+                                         const int* fourthVertexID, int meshNameLength);
+PRECICE_API void precicef_set_mesh_tetrahedron_(const char* meshName, const int* firstVertexID,
+                                                const int* secondVertexID, const int* thirdVertexID,
+                                                const int* fourthVertexID, int meshNameLength);
 PRECICE_API void precicef_set_mesh_tetrahedra_(const char* meshName, const int* size,
                                                const int* ids, int meshNameLength);
 

@@ -219,10 +219,10 @@ def corpus(tutorials, tether_build):
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--precice", required=True, help="preCICE install prefix")
+    parser.add_argument("--precice", help="preCICE install prefix (not needed with --corpus-only)")
     parser.add_argument("--tutorials", required=True, help="precice/tutorials checkout")
     parser.add_argument("--tether-build", required=True, help="Tether's build folder")
-    parser.add_argument("--workdir", required=True)
+    parser.add_argument("--workdir", default="side-by-side")
     parser.add_argument("--pyprecice", help="preCICE's Python bindings (a folder to import from)")
     parser.add_argument("--precice-source", help="preCICE's source tree, for its solverdummies")
     parser.add_argument("--corpus-only", action="store_true",
@@ -232,6 +232,8 @@ def main():
     refused = corpus(args.tutorials, args.tether_build)
     if args.corpus_only:
         return 1 if refused else 0
+    if not args.precice:
+        parser.error("--precice is needed to run the cases")
     precice_env = dict(os.environ)
     precice_env["LD_LIBRARY_PATH"] = os.path.join(args.precice, "lib") + ":" + \
         precice_env.get("LD_LIBRARY_PATH", "")

@@ -31,9 +31,8 @@ public:
   IQNIMVJAcceleration(const config::AccelerationConfig& config, std::vector<DataBlock> blocks,
                       const InnerProducts& products = serialInnerProducts());
 
-  /// Restarts so far (restart modes) and the rank of the truncated SVD (RS-SVD).
+  /// Restarts so far (restart modes).
   int restarts() const { return restarts_; }
-  int svdRank() const { return svd_.rank(); }
 
 private:
   void quasiNewtonUpdate(Eigen::Ref<Eigen::VectorXd> out) override;

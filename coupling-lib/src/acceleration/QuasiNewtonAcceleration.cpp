@@ -265,8 +265,8 @@ void QuasiNewtonAcceleration::iterationsConverged(std::span<const double> values
 
 void IQNILSAcceleration::quasiNewtonUpdate(Eigen::Ref<Eigen::VectorXd> out) {
   // Without columns preCICE's update is zero: x_{k+1} = x~_k.
-  if (columns()->used > 0)
-    out.noalias() += W().leftCols(columns()->used) * alpha(); // Degroote 2009, eq. 13
+  if (W().cols() > 0)
+    out.noalias() += W() * alpha(); // Degroote 2009, eq. 13
 }
 
 } // namespace tether::acceleration

@@ -112,11 +112,17 @@ AccelerationConfig parseAcceleration(const xmlNode* node, NodeReader& r) {
                                            : ImvjRestart::SVD;
       a.imvjChunkSize = r.integer(child, "chunk-size", 8);
       a.imvjTruncation = r.number(child, "truncation-threshold", 1e-4);
-      r.integer(child, "reused-time-windows-at-restart", 8); // RS-LS only, refused below
       restartGiven = true;
+      // reused-time-windows-at-restart belongs to RS-LS, which is refused: named in its hint.
+      const std::string windows =
+          type == "RS-LS"
+              ? "; RS-LS would restart from the last " +
+                    std::to_string(r.integer(child, "reused-time-windows-at-restart", 8)) +
+                    " windows"
+              : "";
       if (type == "RS-LS" || type == "RS-SLIDE")
         r.notSupported(child, "type", "imvj-restart-mode type=\"" + type + "\"",
-                       "use \"RS-SVD\", \"RS-0\" or \"no-restart\"");
+                       "use \"RS-SVD\", \"RS-0\" or \"no-restart\"" + windows);
       if (buildsJacobian && type != "no-restart")
         r.diagnostics().report(r.where(child), childName, "type",
                                "always-build-jacobian=\"true\" needs no restart",

@@ -25,7 +25,10 @@ int BSplineWeights::basis(double u, double* values) const {
   // The knot span [knots_[k], knots_[k+1]) that holds u; the last span is closed at u = 1.
   int k = static_cast<int>(std::upper_bound(knots_.begin(), knots_.end(), u) - knots_.begin()) - 1;
   k = std::clamp(k, p, n - 1);
-  std::vector<double> left(p + 1), right(p + 1);
+  std::vector<double>& left = left_;
+  std::vector<double>& right = right_;
+  left.resize(p + 1);
+  right.resize(p + 1);
   values[0] = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = u - knots_[k + 1 - j];
@@ -101,10 +104,10 @@ void BSplineWeights::reset(std::span<const double> times, int degree) {
 void BSplineWeights::weights(double t, std::vector<double>& out) const {
   const int n = static_cast<int>(times_.size());
   out.assign(n, 0.0);
-  std::vector<double> values(degree_ + 1);
-  const int first = basis(normalised(t, times_), values.data());
+  basis_.resize(degree_ + 1);
+  const int first = basis(normalised(t, times_), basis_.data());
   for (int j = 0; j <= degree_; ++j)
-    out[first + j] = values[j];
+    out[first + j] = basis_[j];
   for (int c = 0; c < n; ++c) // forward substitution, with the row swaps of the factorisation
     std::swap(out[c], out[pivot_[c]]);
   for (int r = 0; r < n; ++r)

@@ -30,6 +30,8 @@ private:
   std::vector<double> knots_;
   std::vector<double> lu_; // LU factors of A^T (row major), with partial pivoting
   std::vector<int> pivot_;
+  // Scratch of basis() and weights(), so that a steady run allocates nothing.
+  mutable std::vector<double> left_, right_, basis_;
 };
 
 } // namespace tether::coupling

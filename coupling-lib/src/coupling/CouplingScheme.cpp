@@ -55,6 +55,13 @@ CouplingData* CouplingScheme::find(const std::string& data, const std::string& m
   return found;
 }
 
+bool CouplingScheme::isReceived(const CouplingData& d) const {
+  return std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
+    return std::any_of(p.receives.begin(), p.receives.end(),
+                       [&](const CouplingData& r) { return &r == &d; });
+  });
+}
+
 void CouplingScheme::receiveAll(bool lagged) {
   for (Peer& p : peers_)
     receiveFields(p, lagged);
@@ -129,11 +136,7 @@ void CouplingScheme::initializeMeasuresAndAcceleration() {
       // quasi-Newton coefficients: in a serial scheme all the second participant sends, in a
       // parallel or multi scheme all exchanged data.
       forEachData([&](CouplingData& d) {
-        const bool sent = std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
-          return std::any_of(p.sends.begin(), p.sends.end(),
-                             [&](const CouplingData& s) { return &s == &d; });
-        });
-        if ((config_.isSerial() && !sent) ||
+        if ((config_.isSerial() && isReceived(d)) ||
             std::find(accelerated_.begin(), accelerated_.end(), &d) != accelerated_.end())
           return;
         accelerated_.push_back(&d);
@@ -275,11 +278,7 @@ bool CouplingScheme::measureAndAccelerate() {
     // preCICE stores the first previous iterate after the participant's own initial data but
     // before the partner's: in the very first iteration received data are measured against
     // zero, initialized or not.
-    const bool received = std::any_of(peers_.begin(), peers_.end(), [&](const Peer& p) {
-      return std::any_of(p.receives.begin(), p.receives.end(),
-                         [&](const CouplingData& r) { return &r == d; });
-    });
-    const bool first = windows_.window() == 1 && iteration_ == 1 && received;
+    const bool first = windows_.window() == 1 && iteration_ == 1 && isReceived(*d);
     if (first)
       zeros_.assign(d->previousIteration.size(), 0.0);
     const bool ok = m.measure(first ? zeros_ : d->previousIteration,

@@ -98,6 +98,8 @@ private:
   void moveToNextWindow();
   void startIterations();
   CouplingData* find(const std::string& data, const std::string& mesh);
+  /// Whether d is received from a peer (otherwise it is sent to one).
+  bool isReceived(const CouplingData& d) const;
   template <class F> void forEachData(F&& f);
 
   config::CouplingSchemeConfig config_;

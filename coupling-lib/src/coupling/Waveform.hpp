@@ -22,7 +22,6 @@ public:
   void resize(int valueCount);
   /// The interpolation degree (preCICE's waveform-degree, 0 or more); 1 unless set.
   void setDegree(int degree) { degree_ = degree; }
-  int degree() const { return degree_; }
   int valueCount() const { return valueCount_; }
   int sampleCount() const { return static_cast<int>(times_.size()); }
   double time(int sample) const { return times_[sample]; }

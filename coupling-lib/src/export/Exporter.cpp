@@ -70,7 +70,7 @@ void Exporter::writeInitial(const std::vector<MeshView>& meshes) {
     writeWatchPoints(0.0, meshes);
 }
 
-void Exporter::write(int window, int /*iteration*/, double time, bool windowComplete,
+void Exporter::write(int window, double time, bool windowComplete,
                      const std::vector<MeshView>& meshes) {
   ++iterationExports_;
   for (std::size_t e = 0; e < exports_.size(); ++e) {

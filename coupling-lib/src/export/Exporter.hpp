@@ -41,8 +41,7 @@ public:
   /// watch point, as preCICE writes them.
   void writeInitial(const std::vector<MeshView>& meshes);
   /// Called after every coupling iteration; writes what the configuration asks for.
-  void write(int window, int iteration, double time, bool windowComplete,
-             const std::vector<MeshView>& meshes);
+  void write(int window, double time, bool windowComplete, const std::vector<MeshView>& meshes);
 
 private:
   void writeVtu(const std::string& path, const MeshView& mesh) const;

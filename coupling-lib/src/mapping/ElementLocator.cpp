@@ -146,6 +146,10 @@ ElementLocator::Foot ElementLocator::locate(const double* p) const {
     result.count = 1;
     result.vertices[0] = tree_->nearest(p);
     result.weights[0] = 1.0;
+    double squared = 0.0;
+    for (int k = 0; k < mesh_.dimensions(); ++k)
+      squared += std::pow(at(mesh_, result.vertices[0])[k] - p[k], 2);
+    result.distance = std::sqrt(squared);
     return result;
   }
   int best = tree_->nearest(p);
@@ -175,6 +179,7 @@ ElementLocator::Foot ElementLocator::locate(const double* p) const {
       result.weights[result.count] = bestFoot.weights[j];
       ++result.count;
     }
+  result.distance = std::sqrt(bestFoot.squaredDistance);
   return result;
 }
 

@@ -21,6 +21,12 @@ public:
     int count = 0;                   // vertices used (1 on a mesh of bare vertices, 2 or 3)
     std::array<int, 3> vertices{};   // mesh vertex ids
     std::array<double, 3> weights{}; // barycentric weights, summing to 1
+    double distance = 0.0;           // from the located point to the foot point
+    /// Appends the foot as one row of interpolation weights (SparseMapping's CSR columns).
+    void appendTo(std::vector<int>& columns, std::vector<double>& rowWeights) const {
+      columns.insert(columns.end(), vertices.begin(), vertices.begin() + count);
+      rowWeights.insert(rowWeights.end(), weights.begin(), weights.begin() + count);
+    }
   };
 
   /// `label` names the mapping in errors. With `bareVertices`, a mesh without connectivity is

@@ -146,18 +146,8 @@ void LinearCellInterpolationMapping::computeMapping(const mesh::Mesh& from, cons
       if (!fallback)
         fallback = std::make_unique<ElementLocator>(searched, label_, true);
       const ElementLocator::Foot foot = fallback->locate(p);
-      double foot2 = 0.0;
-      for (int k = 0; k < searched.dimensions(); ++k) {
-        double x = 0.0;
-        for (int j = 0; j < foot.count; ++j)
-          x += foot.weights[j] * searched.vertex(foot.vertices[j])[k];
-        foot2 += (x - p[k]) * (x - p[k]);
-      }
-      largestFallbackDistance_ = std::max(largestFallbackDistance_, std::sqrt(foot2));
-      for (int j = 0; j < foot.count; ++j) {
-        columns.push_back(foot.vertices[j]);
-        weights.push_back(foot.weights[j]);
-      }
+      largestFallbackDistance_ = std::max(largestFallbackDistance_, foot.distance);
+      foot.appendTo(columns, weights);
     }
     rowStart.push_back(static_cast<int>(columns.size()));
   }

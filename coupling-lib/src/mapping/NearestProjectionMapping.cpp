@@ -18,11 +18,7 @@ void NearestProjectionMapping::computeMapping(const mesh::Mesh& from, const mesh
   std::vector<double> weights;
   rowStart.reserve(queried.vertexCount() + 1);
   for (int q = 0; q < queried.vertexCount(); ++q) {
-    const ElementLocator::Foot foot = locator.locate(queried.vertex(q).data());
-    for (int j = 0; j < foot.count; ++j) {
-      columns.push_back(foot.vertices[j]);
-      weights.push_back(foot.weights[j]);
-    }
+    locator.locate(queried.vertex(q).data()).appendTo(columns, weights);
     rowStart.push_back(static_cast<int>(columns.size()));
   }
   setWeights(std::move(rowStart), std::move(columns), std::move(weights), from.vertexCount(),

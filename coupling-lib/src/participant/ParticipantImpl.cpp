@@ -290,14 +290,14 @@ bool ParticipantImpl::stepSchemes(double dt) {
 
 void ParticipantImpl::completeWindowHere() {
   const auto& windows = schemes_.windows();
-  const int window = windows.window(), iteration = schemes_.iteration();
+  const int window = windows.window();
   const double windowEndTime = windows.windowStart() + windows.windowSize();
   schemes_.completeWindow();
   pullReadData();
   if (exporter_->active()) {
     auto exportScope = profiler_.scope("export");
     const bool complete = schemes_.isTimeWindowComplete();
-    exporter_->write(window, iteration, windowEndTime, complete, meshViews(complete));
+    exporter_->write(window, windowEndTime, complete, meshViews(complete));
   }
 }
 
